@@ -4,6 +4,7 @@
 
 #include "animation_job.hpp"
 #include "calibration_options.hpp"
+#include "gaze_options.hpp"
 #include "commands.hpp"
 #include "head_source.hpp"
 #include "palpebra/behaviour/imported_gaze.hpp"
@@ -24,6 +25,7 @@ struct AnimateOptions {
   std::string out, video, frames, csv, livelink_out;
   uint64_t seed = 1;
   double blink_rate = 17;
+  GazeOptions expression;  // --au / --emotion, held over the whole clip
 };
 
 int fail(const std::string& m) {
@@ -57,6 +59,8 @@ int run_animate(const AnimateOptions& o) {
   const auto method = parse_lid_method(o.method);
   if (!method) return fail("--method '" + o.method + "': unknown method; expected one of " + lid_method_list());
   if (!(o.blink_rate >= 0 && o.blink_rate <= 120)) return fail("--blink-rate: expected blinks per minute in [0, 120]");
+  Result<Expression> held = expression_from(o.expression);
+  if (!held) return fail(held.error().message);
   Result<Head> head = load_head(o.head);
   if (!head) return fail(head.error().message);
 
@@ -85,6 +89,9 @@ int run_animate(const AnimateOptions& o) {
     clamped += w.empty() ? 0 : 1;
   }
   if (clamped) std::fprintf(stderr, "palpebra animate: warning: %zu frames had gaze beyond the eye's range; clamped\n", clamped);
+  // --au / --emotion layer over every frame (on top of the spec's schedule).
+  if (!held->is_zero())
+    for (FrameState& f : anim.frames) f.expression = combine_expressions(f.expression, *held);
   for (const FrameState& f : anim.frames)
     if (Result<LidState> v = validate_lid_state(lid_state_of(f)); !v) return fail(v.error().message);
 
@@ -123,6 +130,7 @@ void add_animate_command(CLI::App& app, Runner& run) {
   CLI::App* sub = app.add_subcommand("animate", "Animate eyes and lids from a behaviour spec, a gaze CSV or a Live Link Face CSV");
   add_head_options(*sub, o->head);
   add_render_options(*sub, o->render, "eyes");
+  add_expression_options(*sub, o->expression);
   sub->add_option("--spec", o->spec, "behaviour spec (.toml or .json; see docs/behaviour-spec.md)");
   sub->add_option("--gaze", o->gaze, "gaze CSV: t_s,yaw_deg,pitch_deg[,yaw_r_deg,pitch_r_deg][,blink]");
   sub->add_option("--livelink", o->livelink, "Live Link Face CSV capture");

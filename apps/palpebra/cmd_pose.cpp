@@ -6,6 +6,7 @@
 #include "commands.hpp"
 #include "gaze_options.hpp"
 #include "head_source.hpp"
+#include "palpebra/expressions/expression_text.hpp"
 #include "palpebra/io/mesh_file.hpp"
 #include "palpebra/lids/lid_measurements.hpp"
 
@@ -63,6 +64,14 @@ int run_pose(const PoseOptions& o) {
       j["eyes"][side_name(s)] = eye_json(m);
     }
     j["blink"] = state->blink[0];
+    nlohmann::ordered_json ex = nlohmann::ordered_json::object();
+    for (ActionUnit au : kAllActionUnits)
+      for (Side s : {Side::left, Side::right})
+        if (const double v = state->expression.at(au, s); v != 0)
+          ex["AU" + std::to_string(action_unit_number(au))][side_name(s)] = v;
+    j["expression"] = {{"action_units", ex}, {"text", format_action_units(state->expression)}};
+    if (!state->expression.is_zero())
+      if (Result<void> av = engine->expressions_available(); !av) warnings.push_back("skin action units off: " + av.error().message);
     j["warnings"] = warnings;
     if (!o.out.empty()) j["out"] = o.out;
     std::printf("%s\n", j.dump(2).c_str());

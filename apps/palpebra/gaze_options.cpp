@@ -3,6 +3,8 @@
 #include <charconv>
 #include <cmath>
 
+#include "palpebra/expressions/expression_text.hpp"
+
 namespace palpebra::cli {
 
 void add_gaze_options(CLI::App& sub, GazeOptions& o) {
@@ -12,6 +14,29 @@ void add_gaze_options(CLI::App& sub, GazeOptions& o) {
       ->excludes(sub.get_option("--yaw"))
       ->excludes(sub.get_option("--pitch"));
   sub.add_option("--blink", o.blink, "lid closure in [0, 1]: 0 open, 1 closed")->capture_default_str();
+  add_expression_options(sub, o);
+}
+
+void add_expression_options(CLI::App& sub, GazeOptions& o) {
+  sub.add_option("--au", o.au,
+                 "FACS action units AU:intensity, comma-separated, e.g. 1:0.5,5:1; AU5L:1 for the left side only "
+                 "(supported: " + supported_action_units() + ")");
+  sub.add_option("--emotion", o.emotion, "basic emotion NAME[:intensity], e.g. surprise:0.8 (" + supported_emotions() + ")");
+}
+
+Result<Expression> expression_from(const GazeOptions& o) {
+  Expression x;
+  if (!o.emotion.empty()) {
+    auto e = parse_emotion(o.emotion);
+    if (!e) return Error{"--emotion: " + e.error().message};
+    x = *e;
+  }
+  if (!o.au.empty()) {
+    auto a = parse_action_units(o.au);
+    if (!a) return Error{"--au: " + a.error().message};
+    x = combine_expressions(x, *a);
+  }
+  return x;
 }
 
 namespace {
@@ -50,6 +75,9 @@ Result<LidState> lid_state_from(const GazeOptions& o, const Head& head, std::vec
   }
   s.gaze = clamp_gaze(s.gaze, GazeLimits{}, &warnings);
   s.blink = {o.blink, o.blink};
+  Result<Expression> x = expression_from(o);
+  if (!x) return x.error();
+  s.expression = *x;
   return s;
 }
 

@@ -53,6 +53,7 @@ LidState to_lid_state(const FrameState& f) {
   s.gaze = f.gaze;
   s.blink = f.blink;
   s.lid_pitch_deg = f.lid_pitch_deg;
+  s.expression = f.expression;
   return s;
 }
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 
 #include "lid_engine_data.hpp"
@@ -78,6 +79,7 @@ Result<EngineData> EngineData::build(const Head& head, LidMethod method) {
   d.method = method;
   d.eyeballs = head.rig.eyeballs();
   const Mesh& rest = head.mesh;
+  std::array<std::vector<float>, 2> expression_fade;
   for (int e = 0; e < 2; ++e) {
     const EyeRig& rig = head.rig.eyes[e];
     EyeLids& L = d.eyes[e];
@@ -150,8 +152,10 @@ Result<EngineData> EngineData::build(const Head& head, LidMethod method) {
       L.attached.push_back(a);
       L.attached_root.push_back(root);
     }
+    record_expression_fade(L.regions, expression_fade[size_t(e)], rest.positions.size());
     keep_only_moving(L);
   }
+  build_expression_stage(head, d, expression_fade);
   return d;
 }
 
@@ -165,6 +169,8 @@ void EngineData::pose_eye(const Head& head, int e, const EyeDrive& drive, Mesh& 
     case LidMethod::eye_muscle: deform_muscles(L, drive, rest, out); break;
   }
   if (drive.blink > 0) apply_blink_closure(L, drive.blink, out);
+  if (drive.skin) apply_expression_skin(expression.eyes[size_t(e)], *drive.skin, rest, out);
+  else reset_expression_skin(expression.eyes[size_t(e)], rest, out);
   const double contact = method == LidMethod::palpebra ? 1.0 : drive.blink;
   if (contact > 0) keep_lid_on_globe(L, drive.gaze, contact, out);
   // Attached parts (lashes, tear line) move with their root on the margin
@@ -204,6 +210,7 @@ Result<EyelidEngine> EyelidEngine::create(const Head& head, LidMethod method, co
     }
     data->tables = mc->eyes;
   }
+  detail::solve_expression_lids(head, *data);
   EyelidEngine e;
   e.head_ = &head;
   e.method_ = method;
@@ -217,11 +224,18 @@ Result<EyelidEngine> EyelidEngine::create(const Head& head, LidMethod method, co
   std::sort(lid.begin(), lid.end());
   lid.erase(std::unique(lid.begin(), lid.end()), lid.end());
   e.touched_.insert(e.touched_.end(), lid.begin(), lid.end());
+  e.touched_.insert(e.touched_.end(), data->expression.vertices.begin(), data->expression.vertices.end());
   std::sort(e.touched_.begin(), e.touched_.end());
   e.touched_.erase(std::unique(e.touched_.begin(), e.touched_.end()), e.touched_.end());
   if (head.mesh.normals.size() == head.mesh.positions.size()) {
     data->normals = make_normal_update(head.mesh, lid);
     data->update_normals = true;
+    std::vector<uint32_t> with_skin = lid;
+    with_skin.insert(with_skin.end(), data->expression.vertices.begin(), data->expression.vertices.end());
+    data->expression.normals = make_normal_update(head.mesh, with_skin);
+    std::set_difference(data->expression.normals.vertices.begin(), data->expression.normals.vertices.end(),
+                        data->normals.vertices.begin(), data->normals.vertices.end(),
+                        std::back_inserter(data->expression.normals_outside_lids));
   }
   detail::EngineData::attach(e, std::move(data));
   return e;
@@ -244,6 +258,9 @@ std::array<double, 2> EyelidEngine::contractions(Side eye, double pitch_deg) con
 void EyelidEngine::pose(const LidState& state, Mesh& out) const {
   const Head& head = *head_;
   pose_eyeballs(head.mesh, data_->eyeballs, state.gaze, out);
+  // The expression (docs/expressions.md); none: exactly the gaze-only pose.
+  const bool expression = !state.expression.is_zero();
+  const detail::SkinIntensities skin = ExpressionField::intensities(state.expression);
   for (int e = 0; e < 2; ++e) {
     detail::EyeDrive drive;
     drive.angles = state.gaze.eye[e];
@@ -254,9 +271,13 @@ void EyelidEngine::pose(const LidState& state, Mesh& out) const {
     drive.k_upper = contraction_at(t.upper, state.lid_pitch(Side(e), 0));
     drive.k_lower = contraction_at(t.lower, state.lid_pitch(Side(e), 1));
     drive.blink = std::clamp(state.blink[e], 0.0, 1.0);
+    if (expression) detail::drive_expression(data_->expression, e, state.expression, skin, drive);
     data_->pose_eye(head, e, drive, out);
   }
-  if (data_->update_normals && out.normals.size() == out.positions.size()) update_normals(out, data_->normals);
+  const bool with_skin = expression && data_->expression.unavailable.empty();
+  if (!with_skin) detail::reset_expression_normals(data_->expression, head.mesh, out);
+  if (data_->update_normals && out.normals.size() == out.positions.size())
+    update_normals(out, with_skin ? data_->expression.normals : data_->normals);
 }
 
 }  // namespace palpebra

@@ -11,6 +11,7 @@
 #include <array>
 #include <vector>
 
+#include "expression_stage.hpp"
 #include "palpebra/lids/calibration.hpp"
 #include "palpebra/lids/eyelid_engine.hpp"
 #include "palpebra/lids/lid_regions.hpp"
@@ -26,6 +27,7 @@ struct EyeDrive {
   Vec3 gaze = Vec3::UnitZ();      // its line of sight (head frame)
   double k_upper = 0, k_lower = 0;  // contractions (method's unit)
   double blink = 0;               // [0, 1]
+  const SkinIntensities* skin = nullptr;  // skin action units (expression_stage.hpp); null: no expression
 };
 
 // Fraction of the closing gap the lower lid travels, and its nasal shift at full
@@ -93,6 +95,7 @@ struct EngineData {
   std::array<EyeCalibration, 2> tables;
   NormalUpdate normals;
   bool update_normals = false;
+  ExpressionStage expression;  // the FACS action units (expression_stage.hpp)
 
   // Builds everything but the tables.
   static Result<EngineData> build(const Head& head, LidMethod method);

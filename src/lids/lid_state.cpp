@@ -32,6 +32,7 @@ Result<LidState> validate_lid_state(const LidState& s) {
       }
     }
   }
+  if (auto e = validate_expression(s.expression); !e) return Error{"expression: " + e.error().message};
   return s;
 }
 

@@ -62,9 +62,10 @@ struct FrameState {
   std::array<std::array<double, 2>, 2> lid_pitch_deg{};  // [eye][kUpperLid/kLowerLid]
   uint32_t events = 0;
   bool mutual_gaze = false;  // idle model, looking at the partner (state entered at saccade start)
+  Expression expression;     // the spec's scheduled expressions at this frame (docs/expressions.md)
 };
 
-// The eyelid engine's input (gaze and blink) from a frame.
+// The eyelid engine's input (gaze, blink, expression) from a frame.
 LidState to_lid_state(const FrameState& f);
 
 class BehaviourEngine {

@@ -25,6 +25,7 @@
 
 #include "palpebra/error.hpp"
 #include "palpebra/eyes/gaze.hpp"
+#include "palpebra/expressions/face_muscles.hpp"
 #include "palpebra/head/head_rig.hpp"
 #include "palpebra/lids/calibration.hpp"
 #include "palpebra/lids/lid_method.hpp"
@@ -62,6 +63,18 @@ class EyelidEngine {
   const std::array<EyeCalibration, 2>& tables() const;
   // The contractions (upper, lower) the tables give for one eye's pitch.
   std::array<double, 2> contractions(Side eye, double pitch_deg) const;
+
+  // Expressions (state.expression, docs/expressions.md). The lid action units
+  // (AU5, AU7, AU6's lower lid) and closures work on every head and method but
+  // eyeball-only (whose lids the muscles do not move); the skin action units
+  // (AU1, AU2, AU4, AU6, AU9) need the muscles placed, which fails only on a
+  // degenerate rig. Errors say why they could not be placed.
+  Result<void> expressions_available() const;
+  // The upper-face muscles as placed on the head (landmarks, contractions).
+  const FaceMuscles& face_muscles() const;
+  // The contraction each lid action unit adds at intensity 1, for one eye:
+  // {AU5 upper, AU7 upper, AU7 lower, AU6 lower} (the method's unit, as tables()).
+  std::array<double, 4> lid_action_contractions(Side eye) const;
 
  private:
   friend struct detail::EngineData;
