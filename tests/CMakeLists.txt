@@ -54,6 +54,11 @@ if(TARGET palpebra_viewer)
                      -DOUT=${CMAKE_CURRENT_BINARY_DIR}/viewer_bad_head.png
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/render/run_viewer_bad_head.cmake)
     set_tests_properties(viewer_bad_head_is_an_error PROPERTIES LABELS render TIMEOUT 120)
+    add_test(NAME viewer_expression_screenshot
+             COMMAND ${CMAKE_COMMAND} -DXVFB_RUN=${PALPEBRA_XVFB_RUN} -DVIEWER=$<TARGET_FILE:palpebra_viewer>
+                     -DOUT=${CMAKE_CURRENT_BINARY_DIR}/viewer_expression.png
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/render/run_viewer_expression.cmake)
+    set_tests_properties(viewer_expression_screenshot PROPERTIES LABELS render TIMEOUT 300)
   else()
     message(STATUS "xvfb-run not found: the viewer test is skipped")
   endif()

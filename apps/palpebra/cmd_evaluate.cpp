@@ -9,6 +9,7 @@
 
 #include "commands.hpp"
 #include "compare_grid.hpp"
+#include "evaluation_expressions.hpp"
 #include "evaluation_report.hpp"
 #include "evaluation_sections.hpp"
 #include "gnuplot.hpp"
@@ -73,7 +74,7 @@ int run_evaluate(const EvaluateOptions& o) {
     }
   } cleanup{stage};
 
-  const long total = 2 + 1 + long(scan_section_steps()) + 3 + 4 + 1;
+  const long total = 2 + 1 + long(scan_section_steps()) + 3 + 4 + 1 + 1;
   long done = 0;
   render::ProgressBar bar(total, "evaluate");
   const Tick tick = [&](const std::string&) { bar.update(++done); };
@@ -108,6 +109,14 @@ int run_evaluate(const EvaluateOptions& o) {
                          {"labels", panels->labels}, {"thesis_figures", {"4.6", "4.7", "4.8", "4.9"}},
                          {"width", grid->width}, {"height", grid->height}};
     tick("figures");
+  }
+
+  // 6. Expressions: a picture per emotion.
+  {
+    Result<json> ex = expressions_section(*setup, stage, "expressions.png");
+    if (!ex) return fail(ex.error().message);
+    report["expressions"] = std::move(*ex);
+    tick("expressions");
   }
 
   Result<json> scan = scan_section(ict, tick);

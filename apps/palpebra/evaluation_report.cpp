@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "evaluation_expressions.hpp"
+
 namespace palpebra::cli {
 
 using nlohmann::json;
@@ -159,6 +161,7 @@ std::string report_markdown(const json& r) {
   scan_md(s, r["scan"]);
   physiology_md(s, r["physiology"]);
   penetration_md(s, r["penetration"]);
+  if (r.contains("expressions")) expressions_md(s, r["expressions"]);
   return s.str();
 }
 

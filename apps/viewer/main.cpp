@@ -31,6 +31,7 @@
 #include "mouse_gaze.hpp"
 #include "palpebra/eyes/eye_pose.hpp"
 #include "palpebra/eyes/gaze.hpp"
+#include "palpebra/expressions/expression_text.hpp"
 #include "palpebra/lids/eyelid_engine.hpp"
 #include "palpebra/lids/lid_method.hpp"
 #include "palpebra/render/image.hpp"
@@ -69,6 +70,10 @@ struct App {
   bool playing = false;
   double play_time = 0;
   float yaw = 0, pitch = 0, blink = 0;
+  // FACS action units (docs/expressions.md): [au][side], and the emotion buttons' intensity.
+  std::array<std::array<float, 2>, kActionUnitCount> au{};
+  bool au_per_side = false;
+  float emotion_intensity = 1;
   OrbitState orbit, orbit_home;
   float iris_colour[3] = {0.33f, 0.47f, 0.60f};
   float lid_shadow = 1;
@@ -98,6 +103,7 @@ void reset_view(App& app, float aspect) {
   app.orbit.pitch = 0;
   app.orbit_home = app.orbit;
   app.yaw = app.pitch = app.blink = 0;
+  app.au = {};
   app.playing = false;
 }
 
@@ -177,7 +183,33 @@ int main(int argc, char** argv) {
   cli.add_option("--screenshot", screenshot, "PNG written after --frames frames");
   bool screenshot_ui = false;
   cli.add_flag("--screenshot-ui", screenshot_ui, "include the control panel in screenshots");
+  std::string au_text, emotion_text;
+  cli.add_option("--au", au_text, "start with these action units, e.g. 1:0.5,5L:1 (supported: " + supported_action_units() + ")");
+  cli.add_option("--emotion", emotion_text, "start with a basic emotion NAME[:intensity] (" + supported_emotions() + ")");
   CLI11_PARSE(cli, argc, argv);
+  {
+    Expression start;
+    if (!emotion_text.empty()) {
+      auto e = parse_emotion(emotion_text);
+      if (!e) {
+        std::fprintf(stderr, "palpebra-viewer: --emotion: %s\n", e.error().message.c_str());
+        return 2;
+      }
+      start = *e;
+    }
+    if (!au_text.empty()) {
+      auto a = parse_action_units(au_text);
+      if (!a) {
+        std::fprintf(stderr, "palpebra-viewer: --au: %s\n", a.error().message.c_str());
+        return 2;
+      }
+      start = combine_expressions(start, *a);
+    }
+    for (size_t i = 0; i < kActionUnitCount; ++i)
+      for (size_t sd = 0; sd < 2; ++sd) app.au[i][sd] = float(start.intensity[i][sd]);
+    app.au_per_side = false;
+    for (size_t i = 0; i < kActionUnitCount; ++i) app.au_per_side |= app.au[i][0] != app.au[i][1];
+  }
   int width = 0, height = 0;
   if (!parse_size(size, width, height)) {
     std::fprintf(stderr, "palpebra-viewer: --size '%s': expected WxH, e.g. 1280x720\n", size.c_str());
@@ -292,6 +324,8 @@ int main(int argc, char** argv) {
       state.gaze = Gaze::both(app.yaw, app.pitch);
     }
     if (!app.playing) state.blink = {app.blink, app.blink};
+    for (size_t i = 0; i < kActionUnitCount; ++i)
+      for (size_t sd = 0; sd < 2; ++sd) state.expression.intensity[i][sd] = std::clamp(double(app.au[i][sd]), 0.0, 1.0);
 
     // --- pose and draw each panel
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
@@ -351,6 +385,28 @@ int main(int argc, char** argv) {
     gaze_edited |= ImGui::SliderFloat("pitch (deg)", &app.pitch, -45, 35);
     if (gaze_edited) app.follow_mouse = false;  // the sliders take over the gaze
     ImGui::SliderFloat("blink", &app.blink, 0, 1);
+    if (ImGui::CollapsingHeader("expression (FACS action units)")) {
+      ImGui::SliderFloat("emotion intensity", &app.emotion_intensity, 0, 1);
+      int b = 0;
+      for (Emotion em : kAllEmotions) {
+        if (b++ % 3) ImGui::SameLine();
+        if (ImGui::Button(emotion_name(em))) {
+          const Expression x = emotion_expression(em, std::clamp(double(app.emotion_intensity), 0.0, 1.0)).value();
+          for (size_t i = 0; i < kActionUnitCount; ++i)
+            for (size_t sd = 0; sd < 2; ++sd) app.au[i][sd] = float(x.intensity[i][sd]);
+        }
+      }
+      if (ImGui::Button("neutral")) app.au = {};
+      ImGui::SameLine();
+      ImGui::Checkbox("left / right apart", &app.au_per_side);
+      for (ActionUnit a : kAllActionUnits) {
+        char label[64];
+        std::snprintf(label, sizeof label, "AU%d %s", action_unit_number(a), action_unit_name(a));
+        auto& v = app.au[size_t(a)];
+        if (app.au_per_side) ImGui::SliderFloat2(label, v.data(), 0, 1);
+        else if (ImGui::SliderFloat(label, &v[0], 0, 1)) v[1] = v[0];
+      }
+    }
     const char* method_names[4];
     for (int i = 0; i < 4; ++i) method_names[i] = lid_method_name(kMethods[i]);
     bool rebuild = ImGui::Combo("method", &app.method_index, method_names, 4);

@@ -346,6 +346,8 @@ FrameState BehaviourEngine::step() {
       for (int l = 0; l < 2; ++l) f.lid_pitch_deg[i][l] += d[2 * i + l];
   }
   f.blink = {b.closure, b.closure};
+  // Scheduled expressions (no random draws: the gaze and blink streams are untouched).
+  if (!spec_.expressions.empty()) f.expression = expression_at(spec_.expressions, t);
   f.mutual_gaze = program_ == Program::idle && mutual_;
   f.events = pending_;
   pending_ = 0;

@@ -136,6 +136,12 @@ Result<void> validate(const BehaviourSpec& s) {
       case TargetKind::idle: break;
     }
   }
+  for (size_t i = 0; i < s.expressions.size() && c.error.empty(); ++i) {
+    const std::string f = "expression[" + std::to_string(i) + "]";
+    c.range(f + ".t_s", s.expressions[i].t_s, 0, 1e6, " s");
+    if (c.error.empty())
+      if (Result<void> ok = validate_expression_event(s.expressions[i], f); !ok) c.error = ok.error().message;
+  }
   if (!c.error.empty()) return Error{c.error};
   return {};
 }

@@ -3,6 +3,7 @@
 // formats accept exactly the same fields and report errors the same way.
 #include "palpebra/io/behaviour_spec_file.hpp"
 
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <memory>
@@ -10,6 +11,8 @@
 #include <set>
 #include <sstream>
 #include <toml++/toml.h>
+
+#include "palpebra/expressions/expression_text.hpp"
 
 namespace palpebra::io {
 
@@ -156,7 +159,7 @@ class Reader {
     only(root, "",
          {"duration_s", "fps", "seed", "mode", "partner_mm", "timeline", "blink_times_s", "switches", "limits",
           "main_sequence", "saccade_skew", "blink", "lid", "fixational", "pursuit", "gaze_evoked", "lid_drift",
-          "idle"});
+          "idle", "expression"});
     number(root, "", "duration_s", s.duration_s);
     number(root, "", "fps", s.fps);
     if (const Value* v = find(root, "seed")) {
@@ -289,7 +292,53 @@ class Reader {
       if (v->type != Value::Type::array) fail(*v, "timeline", "expected an array of events");
       for (size_t i = 0; i < v->array.size(); ++i) s.timeline.push_back(event(v->array[i], i));
     }
+    if (const Value* v = find(root, "expression")) {
+      if (v->type != Value::Type::array) fail(*v, "expression", "expected an array of expression entries ([[expression]])");
+      for (size_t i = 0; i < v->array.size(); ++i) s.expressions.push_back(expression(v->array[i], i));
+    }
     return s;
+  }
+
+  // [[expression]]: t_s, emotion (+ intensity) and/or au, onset_s, hold_s, offset_s.
+  ExpressionEvent expression(const Value& v, size_t i) const {
+    const std::string f = "expression[" + std::to_string(i) + "]";
+    const Value& t = table(v, f);
+    only(t, f, {"t_s", "emotion", "intensity", "au", "onset_s", "hold_s", "offset_s"});
+    ExpressionEvent e;
+    if (!find(t, "t_s")) fail(t, f, "missing t_s (when the expression's onset starts, s)");
+    number(t, f, "t_s", e.t_s);
+    if (!(e.t_s >= 0 && e.t_s <= 1e6)) fail(*find(t, "t_s"), f + ".t_s", "expected a time in [0, 1e6] s");
+    const Value* em = find(t, "emotion");
+    const Value* au = find(t, "au");
+    if (!em && !au) fail(t, f, "expected emotion = \"NAME\" and/or au = \"AU:intensity,...\"");
+    if (find(t, "intensity") && !em) fail(*find(t, "intensity"), f + ".intensity", "intensity goes with emotion");
+    if (em) {
+      if (em->type != Value::Type::string) fail(*em, f + ".emotion", "expected a string (" + supported_emotions() + ")");
+      const std::optional<Emotion> which = emotion_from_name(em->string);
+      if (!which) fail(*em, f + ".emotion", "unknown emotion '" + em->string + "'; expected one of " + supported_emotions());
+      double intensity = 1;
+      number(t, f, "intensity", intensity);
+      Result<Expression> x = emotion_expression(*which, intensity);
+      if (!x) fail(find(t, "intensity") ? *find(t, "intensity") : *em, f + ".intensity", "expected an intensity in [0, 1]");
+      e.peak = *x;
+    }
+    if (au) {
+      if (au->type != Value::Type::string) fail(*au, f + ".au", "expected a string such as \"1:0.5,5L:1\"");
+      Result<Expression> x = parse_action_units(au->string);
+      if (!x) fail(*au, f + ".au", x.error().message);
+      e.peak = combine_expressions(e.peak, *x);
+    }
+    auto duration = [&](const char* key, double& out, bool allow_inf) {
+      if (const Value* d = find(t, key)) {
+        number(t, f, key, out);
+        if (!(out >= 0) || (!allow_inf && !std::isfinite(out)))
+          fail(*d, join(f, key), "expected a duration >= 0 s");
+      }
+    };
+    duration("onset_s", e.onset_s, false);
+    duration("hold_s", e.hold_s, true);
+    duration("offset_s", e.offset_s, false);
+    return e;
   }
 
   TargetEvent event(const Value& v, size_t i) const {

@@ -31,7 +31,7 @@ TEST(EvaluateCommand, WritesTheReportWithEveryContractKeyAndMeasuredValues) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   for (const char* f : {"report.md", "report.json", "accuracy.md"}) EXPECT_TRUE(fs::exists(out / f)) << f;
   for (const char* f : {"figures-4-6-to-4-9.png", "aperture.png", "lid-displacement.png", "blink.png",
-                        "main-sequence.png", "penetration-heatmap.png"})
+                        "main-sequence.png", "penetration-heatmap.png", "expressions.png"})
     EXPECT_TRUE(is_png(out / f)) << f;
   EXPECT_FALSE(fs::exists(out / ".evaluate-partial"));
   const json j = json::parse(slurp(out / "report.json"));
@@ -48,6 +48,21 @@ TEST(EvaluateCommand, WritesTheReportWithEveryContractKeyAndMeasuredValues) {
           << m << " " << row["lid"] << " " << row["gaze_deg"];
     }
   EXPECT_EQ(j["figures"]["labels"].size(), 16u);
+
+  // Expressions: a picture per emotion, each with its measured signature
+  // (docs/expressions.md): brows up for surprise, narrowed lids for anger.
+  ASSERT_TRUE(j.contains("expressions"));
+  ASSERT_EQ(j["expressions"]["emotions"].size(), 6u);
+  for (const json& e : j["expressions"]["emotions"]) {
+    EXPECT_GE(e["min_clearance_mm"].get<double>(), 0.0) << e["emotion"];
+    if (e["emotion"] == "surprise") {
+      EXPECT_GT(e["medial_brow_rise_mm"].get<double>(), 5.0);
+    }
+    if (e["emotion"] == "anger") {
+      EXPECT_LT(e["aperture_change_mm"].get<double>(), -1.0);
+    }
+  }
+  EXPECT_NE(slurp(out / "report.md").find("## 6. Expressions around the eyes"), std::string::npos);
 
   // Scan.
   const json& scan = j["scan"];

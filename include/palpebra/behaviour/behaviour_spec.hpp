@@ -25,6 +25,7 @@
 #include "palpebra/behaviour/main_sequence.hpp"
 #include "palpebra/error.hpp"
 #include "palpebra/eyes/gaze.hpp"
+#include "palpebra/expressions/expression_schedule.hpp"
 
 namespace palpebra {
 
@@ -100,6 +101,7 @@ struct BehaviourSpec {
   GazeEvokedBlinkParams gaze_evoked;
   LidDriftParams lid_drift;
   std::optional<IdleGazeParams> idle;        // overrides idle_gaze_params(mode) for every mode
+  std::vector<ExpressionEvent> expressions;  // FACS expressions over time (docs/expressions.md)
 };
 
 // Checks every field; the error names it ("timeline[2].path[1].t_s: ...").
