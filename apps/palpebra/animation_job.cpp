@@ -19,13 +19,14 @@ LidState lid_state_of(const FrameState& f) { return to_lid_state(f); }
 
 namespace {
 
-// The lid vertices: every vertex the engine moves that is not part of an eyeball.
-std::vector<uint32_t> lid_vertices(const Head& head, const EyelidEngine& engine) {
+// The lid vertices: every vertex the engine moves that is not part of an eyeball
+// (with the skin the expression muscles reach when the clip has expressions).
+std::vector<uint32_t> lid_vertices(const Head& head, const EyelidEngine& engine, bool expressive) {
   std::vector<char> eyeball(head.mesh.positions.size(), 0);
   for (const EyeRig& e : head.rig.eyes)
     for (uint32_t v : e.eyeball.vertices) eyeball[v] = 1;
   std::vector<uint32_t> out;
-  for (uint32_t v : engine.touched_vertices())
+  for (uint32_t v : expressive ? engine.touched_vertices() : engine.touched_without_expression())
     if (!eyeball[v]) out.push_back(v);
   return out;
 }
@@ -40,7 +41,9 @@ void displacement(const Head& head, const EyelidEngine& engine, const LidState& 
 
 Result<GlbReport> write_animation_glb(const std::string& path, const Head& head, const EyelidEngine& engine,
                                       const Animation& anim) {
-  const std::vector<uint32_t> verts = lid_vertices(head, engine);
+  bool expressive = false;
+  for (const FrameState& f : anim.frames) expressive = expressive || !f.expression.is_zero();
+  const std::vector<uint32_t> verts = lid_vertices(head, engine, expressive);
   Mesh scratch = head.mesh;
   // ARKit-style named targets, one eye at a time, the other at rest. The angles
   // are ARKit's full scale in io/livelink_csv.hpp (30°); "In" is toward the nose.
@@ -64,6 +67,29 @@ Result<GlbReport> write_animation_glb(const std::string& path, const Head& head,
       names.push_back(std::string(sh.name) + suffix);
       named.push_back(std::move(d));
     }
+  }
+  // Expression targets, ARKit-style names (docs/expressions.md), when the clip has expressions.
+  if (expressive) {
+    struct ExpressionShape {
+      const char* name;
+      ActionUnit au;
+      bool per_side;
+    } shapes[] = {{"browInnerUp", ActionUnit::au1, false}, {"browDown", ActionUnit::au4, true},
+                  {"browOuterUp", ActionUnit::au2, true},  {"eyeWide", ActionUnit::au5, true},
+                  {"eyeSquint", ActionUnit::au7, true},    {"cheekSquint", ActionUnit::au6, true},
+                  {"noseSneer", ActionUnit::au9, true}};
+    for (const ExpressionShape& sh : shapes)
+      for (Side side : {Side::left, Side::right}) {
+        if (!sh.per_side && side == Side::right) continue;
+        LidState s;
+        if (sh.per_side) s.expression.at(sh.au, side) = 1;
+        else s.expression.set(sh.au, 1);
+        std::vector<Vec3> d(verts.size());
+        scratch = head.mesh;
+        displacement(head, engine, s, verts, scratch, d);
+        names.push_back(std::string(sh.name) + (sh.per_side ? (side == Side::left ? "Left" : "Right") : ""));
+        named.push_back(std::move(d));
+      }
   }
   scratch = head.mesh;
   const DisplacementSource source = [&](size_t f, std::span<Vec3> out) {

@@ -170,6 +170,10 @@ Result<void> EyelidEngine::expressions_available() const {
   return {};
 }
 
+const std::vector<uint32_t>& EyelidEngine::touched_without_expression() const {
+  return data_->expression.touched_without;
+}
+
 const FaceMuscles& EyelidEngine::face_muscles() const { return data_->expression.muscles; }
 
 std::array<double, 4> EyelidEngine::lid_action_contractions(Side eye) const {

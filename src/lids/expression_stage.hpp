@@ -48,7 +48,8 @@ struct ExpressionStage {
   std::array<LidExpressionDrive, 2> lids;
   std::vector<uint32_t> vertices;  // all the stage writes, sorted
   NormalUpdate normals;            // lids ∪ expression vertices (used while an expression is on)
-  std::vector<uint32_t> normals_outside_lids;  // refreshed by `normals` but not by the lids' own update
+  std::vector<uint32_t> normals_outside_lids;
+  std::vector<uint32_t> touched_without;  // what pose() may write with no expression (eyeballs, lids), sorted  // refreshed by `normals` but not by the lids' own update
 };
 
 // Fade of the skin field at a lid-region vertex: 0 inside the tarsal region

@@ -224,6 +224,9 @@ Result<EyelidEngine> EyelidEngine::create(const Head& head, LidMethod method, co
   std::sort(lid.begin(), lid.end());
   lid.erase(std::unique(lid.begin(), lid.end()), lid.end());
   e.touched_.insert(e.touched_.end(), lid.begin(), lid.end());
+  std::sort(e.touched_.begin(), e.touched_.end());
+  e.touched_.erase(std::unique(e.touched_.begin(), e.touched_.end()), e.touched_.end());
+  data->expression.touched_without = e.touched_;
   e.touched_.insert(e.touched_.end(), data->expression.vertices.begin(), data->expression.vertices.end());
   std::sort(e.touched_.begin(), e.touched_.end());
   e.touched_.erase(std::unique(e.touched_.begin(), e.touched_.end()), e.touched_.end());

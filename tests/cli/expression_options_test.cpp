@@ -3,12 +3,19 @@
 // give a clear error and a non-zero exit without writing output.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <sys/wait.h>
 #include <filesystem>
+#include <unistd.h>
 #include <nlohmann/json.hpp>
 
 #include "cli_support.hpp"
+#include "palpebra/io/gltf_animation.hpp"
 
 using palpebra::test::run_cli;
+namespace fs = std::filesystem;
 
 TEST(ExpressionOptions, PoseJsonCarriesTheExpressionAndAu5WidensTheEye) {
   const auto plain = run_cli("pose --json");
@@ -51,4 +58,49 @@ TEST(ExpressionOptions, BadValuesAreClearErrors) {
     EXPECT_NE(r.err.find(c.expect), std::string::npos) << c.args << "\n" << r.err;
   }
   EXPECT_FALSE(std::filesystem::exists("/tmp/palpebra_expr_never.png"));
+}
+
+// The glTF export carries the expression targets with ARKit-style names, and
+// their weights follow the schedule: browInnerUp (AU1) high during the
+// surprise and back to ~0 after; eyeSquintRight (AU7R) rises with the squint.
+TEST(ExpressionOptions, AnimatedGlbHasNamedExpressionTargetsWithAnimatedWeights) {
+  const std::string spec = std::string(PALPEBRA_TEST_DATA_DIR) + "/behaviour/expressions.toml";
+  const fs::path glb = palpebra::test::cli_scratch("expr_" + std::to_string(::getpid()) + ".glb");
+  const auto r = run_cli("animate --spec '" + spec + "' --out '" + glb.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto anim = palpebra::io::read_animated_gltf(glb);
+  ASSERT_TRUE(anim.ok()) << anim.error().message;
+  auto index = [&](const std::string& n) {
+    auto it = std::find(anim->target_names.begin(), anim->target_names.end(), n);
+    EXPECT_NE(it, anim->target_names.end()) << n;
+    return size_t(it - anim->target_names.begin());
+  };
+  for (const char* n : {"browInnerUp", "browDownLeft", "browDownRight", "browOuterUpLeft", "browOuterUpRight",
+                        "eyeWideLeft", "eyeWideRight", "eyeSquintLeft", "eyeSquintRight", "cheekSquintLeft",
+                        "cheekSquintRight", "noseSneerLeft", "noseSneerRight", "eyeBlinkLeft"})
+    index(n);
+  ASSERT_EQ(anim->frame_count, 31u);
+  const size_t inner = index("browInnerUp"), wide = index("eyeWideLeft"), squint = index("eyeSquintRight");
+  EXPECT_NEAR(anim->weights[0][inner], 0.0, 0.05);
+  EXPECT_NEAR(anim->weights[10][inner], 0.9, 0.1);  // t = 0.5 s: surprise at its apex
+  EXPECT_NEAR(anim->weights[10][wide], 0.9, 0.1);
+  EXPECT_NEAR(anim->weights[30][squint], 0.8, 0.1);  // t = 1.5 s: the squint held
+  EXPECT_NEAR(anim->weights[30][inner], 0.0, 0.1);
+
+  // The Khronos glTF Validator: 0 errors and 0 warnings.
+  const fs::path validator = fs::path(PALPEBRA_SOURCE_DIR) / "scripts/validate-gltf.mjs";
+  const fs::path module = fs::path(PALPEBRA_SOURCE_DIR) / "tools/node_modules/gltf-validator";
+  if (!fs::exists(module) || std::system("node --version >/dev/null 2>&1") != 0)
+    GTEST_SKIP() << "gltf-validator not installed (scripts/install-deps.sh installs it into tools/)";
+  const std::string cmd = "node '" + validator.string() + "' '" + glb.string() + "'";
+  FILE* p = ::popen(cmd.c_str(), "r");
+  ASSERT_NE(p, nullptr);
+  std::string out;
+  char buf[4096];
+  for (size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) out.append(buf, n);
+  const int status = ::pclose(p);
+  ASSERT_EQ(WEXITSTATUS(status), 0) << out;
+  const auto j = nlohmann::json::parse(out.substr(0, out.find('\n')));
+  EXPECT_EQ(j["errors"], 0) << out;
+  EXPECT_EQ(j["warnings"], 0) << out;
 }

@@ -3,6 +3,8 @@
 // a seed unchanged by adding expressions (they draw no random numbers).
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "palpebra/behaviour/behaviour_engine.hpp"
 #include "palpebra/expressions/expression_schedule.hpp"
 #include "palpebra/io/behaviour_spec_file.hpp"

@@ -57,8 +57,11 @@ class EyelidEngine {
   // of `state`.
   void pose(const LidState& state, Mesh& out) const;
 
-  // Every vertex pose() may write, sorted.
+  // Every vertex pose() may write, sorted (with expressions: the skin the
+  // expression muscles reach too).
   const std::vector<uint32_t>& touched_vertices() const { return touched_; }
+  // Every vertex pose() may write when state.expression is zero, sorted.
+  const std::vector<uint32_t>& touched_without_expression() const;
   // The contraction tables in use: per eye (index by Side), upper and lower lid.
   const std::array<EyeCalibration, 2>& tables() const;
   // The contractions (upper, lower) the tables give for one eye's pitch.
