@@ -74,6 +74,7 @@ struct App {
   std::array<std::array<float, 2>, kActionUnitCount> au{};
   bool au_per_side = false;
   float emotion_intensity = 1;
+  bool expression_panel_open = false;  // open at start when --au / --emotion gave one
   OrbitState orbit, orbit_home;
   float iris_colour[3] = {0.33f, 0.47f, 0.60f};
   float lid_shadow = 1;
@@ -207,6 +208,7 @@ int main(int argc, char** argv) {
     }
     for (size_t i = 0; i < kActionUnitCount; ++i)
       for (size_t sd = 0; sd < 2; ++sd) app.au[i][sd] = float(start.intensity[i][sd]);
+    app.expression_panel_open = !start.is_zero();
     app.au_per_side = false;
     for (size_t i = 0; i < kActionUnitCount; ++i) app.au_per_side |= app.au[i][0] != app.au[i][1];
   }
@@ -385,7 +387,8 @@ int main(int argc, char** argv) {
     gaze_edited |= ImGui::SliderFloat("pitch (deg)", &app.pitch, -45, 35);
     if (gaze_edited) app.follow_mouse = false;  // the sliders take over the gaze
     ImGui::SliderFloat("blink", &app.blink, 0, 1);
-    if (ImGui::CollapsingHeader("expression (FACS action units)")) {
+    if (ImGui::CollapsingHeader("expression (FACS action units)",
+                                app.expression_panel_open ? ImGuiTreeNodeFlags_DefaultOpen : 0)) {
       ImGui::SliderFloat("emotion intensity", &app.emotion_intensity, 0, 1);
       int b = 0;
       for (Emotion em : kAllEmotions) {
