@@ -71,7 +71,7 @@ struct App {
   double play_time = 0;
   float yaw = 0, pitch = 0, blink = 0;
   // FACS action units (docs/expressions.md): [au][side], and the emotion buttons' intensity.
-  std::array<std::array<float, 2>, kActionUnitCount> au{};
+  std::array<std::array<float, 2>, kActionUnitCount> au{}, au_start{};  // now; as --au / --emotion gave them (R resets to it)
   bool au_per_side = false;
   float emotion_intensity = 1;
   bool expression_panel_open = false;  // open at start when --au / --emotion gave one
@@ -104,7 +104,7 @@ void reset_view(App& app, float aspect) {
   app.orbit.pitch = 0;
   app.orbit_home = app.orbit;
   app.yaw = app.pitch = app.blink = 0;
-  app.au = {};
+  app.au = app.au_start;
   app.playing = false;
 }
 
@@ -207,7 +207,7 @@ int main(int argc, char** argv) {
       start = combine_expressions(start, *a);
     }
     for (size_t i = 0; i < kActionUnitCount; ++i)
-      for (size_t sd = 0; sd < 2; ++sd) app.au[i][sd] = float(start.intensity[i][sd]);
+      for (size_t sd = 0; sd < 2; ++sd) app.au[i][sd] = app.au_start[i][sd] = float(start.intensity[i][sd]);
     app.expression_panel_open = !start.is_zero();
     app.au_per_side = false;
     for (size_t i = 0; i < kActionUnitCount; ++i) app.au_per_side |= app.au[i][0] != app.au[i][1];
@@ -379,7 +379,7 @@ int main(int argc, char** argv) {
                                               IM_COL32(240, 240, 240, 255), label);
     }
     ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(330, 0), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(400, 0), ImGuiCond_FirstUseEver);
     ImGui::Begin("palpebra");
     ImGui::Text("%.2f ms/frame  %.1f fps", frame_ms, fps);
     ImGui::Checkbox("eyes follow the mouse", &app.follow_mouse);
