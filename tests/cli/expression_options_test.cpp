@@ -10,6 +10,9 @@
 #include <filesystem>
 #include <unistd.h>
 #include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "cli_support.hpp"
 #include "palpebra/io/gltf_animation.hpp"
@@ -103,4 +106,41 @@ TEST(ExpressionOptions, AnimatedGlbHasNamedExpressionTargetsWithAnimatedWeights)
   const auto j = nlohmann::json::parse(out.substr(0, out.find('\n')));
   EXPECT_EQ(j["errors"], 0) << out;
   EXPECT_EQ(j["warnings"], 0) << out;
+}
+
+// `animate --au` holds the expression over the whole clip: every frame's upper
+// lid sits 2-4 mm above the same frame without it (AU5 shifts the gaze-driven
+// lid); a bad --emotion writes nothing.
+TEST(ExpressionOptions, AnimateHoldsTheExpressionOverTheClip) {
+  const std::string spec = std::string(PALPEBRA_TEST_DATA_DIR) + "/behaviour/short.toml";
+  const fs::path a = palpebra::test::cli_scratch("expr_plain_" + std::to_string(::getpid()) + ".csv");
+  const fs::path b = palpebra::test::cli_scratch("expr_wide_" + std::to_string(::getpid()) + ".csv");
+  ASSERT_EQ(run_cli("animate --spec '" + spec + "' --csv '" + a.string() + "'").exit_code, 0);
+  ASSERT_EQ(run_cli("animate --spec '" + spec + "' --au 5:1 --csv '" + b.string() + "'").exit_code, 0);
+  auto rows = [](const fs::path& p) {
+    std::vector<std::vector<std::string>> out;
+    std::stringstream ss(palpebra::test::slurp(p));
+    for (std::string line; std::getline(ss, line);) {
+      std::vector<std::string> cells;
+      std::stringstream ls(line);
+      for (std::string c; std::getline(ls, c, ',');) cells.push_back(c);
+      out.push_back(cells);
+    }
+    return out;
+  };
+  const auto ra = rows(a), rb = rows(b);
+  ASSERT_EQ(ra.size(), rb.size());
+  ASSERT_GT(ra.size(), 10u);
+  ASSERT_EQ(ra[0][4], "left_upper_lid_mm");
+  for (size_t i = 1; i < ra.size(); ++i) {
+    if (std::stod(ra[i][3]) > 0) continue;  // blinking frames close from wherever the lid is
+    const double rise = std::stod(rb[i][4]) - std::stod(ra[i][4]);
+    EXPECT_GT(rise, 2.0) << "row " << i;
+    EXPECT_LT(rise, 4.0) << "row " << i;
+  }
+  const fs::path c = palpebra::test::cli_scratch("expr_bad_" + std::to_string(::getpid()) + ".csv");
+  const auto bad = run_cli("animate --spec '" + spec + "' --emotion joy --csv '" + c.string() + "'");
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_NE(bad.err.find("--emotion: emotion 'joy': unknown emotion"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(c));
 }
