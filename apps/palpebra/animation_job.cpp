@@ -36,6 +36,17 @@ void displacement(const Head& head, const EyelidEngine& engine, const LidState& 
   for (size_t i = 0; i < verts.size(); ++i) out[i] = scratch.positions[verts[i]] - head.mesh.positions[verts[i]];
 }
 
+// What drives the lid deformation in a frame, for choosing the frames the
+// basis is learnt from: per eye gaze, lid pitch (degrees) and blink (1 closed
+// ~ 40 degrees of lid travel).
+std::vector<double> frame_features(const FrameState& f) {
+  std::vector<double> x;
+  for (size_t e = 0; e < 2; ++e)
+    x.insert(x.end(), {f.gaze.eye[e].yaw_deg, f.gaze.eye[e].pitch_deg, f.lid_pitch_deg[e][0], f.lid_pitch_deg[e][1],
+                       40.0 * f.blink[e]});
+  return x;
+}
+
 }  // namespace
 
 Result<GlbReport> write_animation_glb(const std::string& path, const Head& head, const EyelidEngine& engine,
@@ -65,22 +76,34 @@ Result<GlbReport> write_animation_glb(const std::string& path, const Head& head,
       named.push_back(std::move(d));
     }
   }
+  // Every frame is posed once.
   scratch = head.mesh;
   const DisplacementSource source = [&](size_t f, std::span<Vec3> out) {
     displacement(head, engine, lid_state_of(anim.frames[f]), verts, scratch, out);
   };
+  MorphExportOptions options;
+  options.features.reserve(anim.frames.size());
+  for (const FrameState& f : anim.frames) options.features.push_back(frame_features(f));
   const size_t named_count = names.size();
-  const MorphBasis basis = build_morph_basis(verts, std::move(names), std::move(named), anim.frames.size(), source);
-  const MorphFit fit = fit_morph_weights(basis, anim.frames.size(), source);
+  MorphExport fitted =
+      fit_morph_export(verts, std::move(names), std::move(named), anim.frames.size(), source, options);
   io::AnimationClip clip;
   clip.fps = anim.fps;
-  clip.basis = basis;
-  clip.weights = fit.weights;
+  clip.basis = std::move(fitted.basis);
+  clip.weights = std::move(fitted.fit.weights);
   for (const FrameState& f : anim.frames)
     clip.eye_rotations.push_back({eye_rotation(head.rig.eyes[0].eyeball, f.gaze.eye[0]),
                                   eye_rotation(head.rig.eyes[1].eyeball, f.gaze.eye[1])});
   if (Result<void> w = io::write_animated_glb(path, head, clip); !w) return w.error();
-  return GlbReport{basis.deltas.size(), named_count, fit.rms_mm, fit.max_mm};
+  GlbReport report;
+  report.targets = clip.basis.deltas.size();
+  report.named_targets = named_count;
+  report.rms_mm = fitted.fit.rms_mm;
+  report.max_mm = fitted.fit.max_mm;
+  report.sampled_frames = fitted.sampled_frames;
+  report.passes = fitted.passes;
+  report.posed_frames = fitted.posed_frames;
+  return report;
 }
 
 namespace {

@@ -23,10 +23,14 @@ LidState lid_state_of(const FrameState& frame);
 struct GlbReport {
   size_t targets = 0, named_targets = 0;
   double rms_mm = 0, max_mm = 0;  // morph-basis reconstruction error over the lid region
+  size_t sampled_frames = 0;      // frames the residual targets were learnt from
+  size_t passes = 0;              // fitting passes over every frame (1 unless a frame missed the tolerance)
+  size_t posed_frames = 0;        // engine poses spent on the fit
 };
 
 // Animated glTF: eye nodes with rotations, lid morph targets fitted to the exact
-// deformation (named ARKit-style targets, then residuals).
+// deformation (named ARKit-style targets, then residuals). Poses every frame
+// once (all cores); the same animation gives the same bytes.
 Result<GlbReport> write_animation_glb(const std::string& path, const Head& head, const EyelidEngine& engine,
                                       const Animation& animation);
 

@@ -1,154 +1,335 @@
-// Morph-target basis: named targets plus PCA residual targets, least-squares weights.
+// Morph-target basis: named targets plus PCA residual targets, least-squares
+// weights, fitted while posing each frame once (see morph_basis.hpp).
 #include "palpebra/lids/morph_basis.hpp"
 
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace palpebra {
 
 namespace {
 
 using Matrix = Eigen::MatrixXd;
-using Vector = Eigen::VectorXd;
+using MatrixF = Eigen::MatrixXf;
+using Index = Eigen::Index;
 
-Matrix basis_matrix(const MorphBasis& b) {
-  const Eigen::Index n = Eigen::Index(b.vertices.size()) * 3;
-  Matrix B(n, Eigen::Index(b.deltas.size()));
+// Frame f's displacements as one column of 3V floats (x, y, z per vertex).
+std::span<Vec3> as_vec3(float* column, size_t vertices) { return {reinterpret_cast<Vec3*>(column), vertices}; }
+
+MatrixF basis_matrix(const MorphBasis& b) {
+  MatrixF B(Index(b.vertices.size()) * 3, Index(b.deltas.size()));
   for (size_t k = 0; k < b.deltas.size(); ++k)
     for (size_t i = 0; i < b.vertices.size(); ++i)
-      for (int c = 0; c < 3; ++c) B(Eigen::Index(i * 3 + c), Eigen::Index(k)) = b.deltas[k][i][c];
+      for (int c = 0; c < 3; ++c) B(Index(i * 3) + c, Index(k)) = b.deltas[k][i][c];
   return B;
 }
 
-Vector flatten(std::span<const Vec3> d) {
-  Vector v(Eigen::Index(d.size()) * 3);
-  for (size_t i = 0; i < d.size(); ++i)
-    for (int c = 0; c < 3; ++c) v(Eigen::Index(i * 3 + c)) = d[i][c];
-  return v;
+void run_tasks(const TaskRunner& run, size_t n, const std::function<void(size_t)>& task) {
+  if (run) run(n, task);
+  else
+    for (size_t i = 0; i < n; ++i) task(i);
 }
 
-// Least-squares solver for a fixed basis (normal equations with a tiny ridge,
-// so duplicate or empty targets do not break it).
+// Least squares against a fixed basis B (3V x K): the normal equations
+// (B^T B) w = B^T d in double with a tiny ridge, so duplicate or empty targets do
+// not break it. The weights are rounded to float (as exported) before the
+// residual d - B w is formed, so the error measured is the error of the file.
 struct Solver {
-  Matrix B;
+  MatrixF B;
   Eigen::LDLT<Matrix> normal;
   explicit Solver(const MorphBasis& b) : B(basis_matrix(b)) {
-    Matrix N = B.transpose() * B;
+    if (B.cols() == 0) return;
+    const Matrix Bd = B.cast<double>();
+    Matrix N = Bd.transpose() * Bd;
     N.diagonal().array() += 1e-9 * std::max(1.0, N.diagonal().maxCoeff());
     normal.compute(N);
   }
-  Vector solve(const Vector& d) const {
-    if (B.cols() == 0) return Vector();
-    return normal.solve(B.transpose() * d);
+  // Weights (K x c) of the columns of D (3V x c); D becomes the residuals.
+  MatrixF fit_in_place(MatrixF& D) const {
+    if (B.cols() == 0) return MatrixF(0, D.cols());
+    const MatrixF P = B.transpose() * D;
+    const MatrixF W = normal.solve(P.cast<double>()).cast<float>();
+    D.noalias() -= B * W;
+    return W;
   }
-  Vector residual(const Vector& d) const { return B.cols() == 0 ? d : Vector(d - B * solve(d)); }
 };
 
-// Per-vertex error norms of a residual.
-void accumulate_error(const Vector& r, double& sum_sq, double& max_mm) {
-  for (Eigen::Index i = 0; i < r.size() / 3; ++i) {
-    const double e2 = r.segment<3>(i * 3).squaredNorm();
-    sum_sq += e2;
-    max_mm = std::max(max_mm, std::sqrt(e2));
+struct ColumnError {
+  double sum_sq = 0, max_mm = 0;
+};
+
+// Per-vertex error norms of one residual column (3V floats), in vertex order.
+ColumnError column_error(const float* r, size_t vertices) {
+  ColumnError e;
+  double worst_sq = 0;
+  for (size_t i = 0; i < vertices; ++i) {
+    const double x = r[i * 3], y = r[i * 3 + 1], z = r[i * 3 + 2];
+    const double e2 = x * x + y * y + z * z;
+    e.sum_sq += e2;
+    worst_sq = std::max(worst_sq, e2);
+  }
+  e.max_mm = std::sqrt(worst_sq);
+  return e;
+}
+
+// How far a frame is from the tolerance (> 1: it misses it).
+double miss_score(const ColumnError& e, size_t vertices, const MorphTolerance& tol) {
+  const double rms = std::sqrt(e.sum_sq / double(std::max<size_t>(1, vertices)));
+  return std::max(e.max_mm / tol.max_mm, rms / tol.rms_mm);
+}
+
+// The sample frames: half evenly spaced in time, then the frames farthest (in
+// feature space) from every frame chosen so far; ties go to the earlier frame.
+std::vector<size_t> pick_samples(size_t frames, size_t wanted, const std::vector<std::vector<double>>& features) {
+  const size_t s = std::min(frames, std::max<size_t>(1, wanted));
+  const bool farthest = features.size() == frames && s < frames;
+  const size_t even = farthest ? std::max<size_t>(1, s / 2) : s;
+  std::vector<char> chosen(frames, 0);
+  std::vector<size_t> picks;
+  for (size_t i = 0; i < even; ++i) {
+    const size_t f = i * frames / even;
+    if (!chosen[f]) picks.push_back(f);
+    chosen[f] = 1;
+  }
+  if (farthest) {
+    auto dist2 = [&](size_t a, size_t b) {
+      double d = 0;
+      for (size_t j = 0; j < features[a].size() && j < features[b].size(); ++j)
+        d += (features[a][j] - features[b][j]) * (features[a][j] - features[b][j]);
+      return d;
+    };
+    std::vector<double> nearest(frames, std::numeric_limits<double>::infinity());
+    for (size_t f = 0; f < frames; ++f)
+      for (size_t p : picks) nearest[f] = std::min(nearest[f], dist2(f, p));
+    while (picks.size() < s) {
+      size_t best = frames;
+      for (size_t f = 0; f < frames; ++f)
+        if (!chosen[f] && (best == frames || nearest[f] > nearest[best])) best = f;
+      if (best == frames) break;
+      chosen[best] = 1;
+      picks.push_back(best);
+      for (size_t f = 0; f < frames; ++f) nearest[f] = std::min(nearest[f], dist2(f, best));
+    }
+  }
+  std::sort(picks.begin(), picks.end());
+  return picks;
+}
+
+// Residual targets from the samples X (3V x S): the principal directions of what
+// the named targets leave, largest first, as many as the samples need to fit
+// within margin x tolerance (RMS from the eigenvalues, max from the residuals).
+void add_residual_targets(MorphBasis& b, const MatrixF& X, const MorphTolerance& tol, double margin,
+                          const TaskRunner& run) {
+  const size_t V = b.vertices.size();
+  if (X.cols() == 0 || b.deltas.size() >= tol.max_targets) return;
+  MatrixF R = X;
+  (void)Solver(b).fit_in_place(R);
+  // The Gram matrix R^T R, summed over fixed row blocks in block order.
+  const Index S = R.cols(), block = 3 * 4096;
+  const size_t blocks = size_t((R.rows() + block - 1) / block);
+  std::vector<Matrix> part(blocks);
+  run_tasks(run, blocks, [&](size_t i) {
+    const Index r0 = Index(i) * block, n = std::min(block, R.rows() - r0);
+    part[i] = (R.middleRows(r0, n).transpose() * R.middleRows(r0, n)).cast<double>();
+  });
+  Matrix M = Matrix::Zero(S, S);
+  for (const Matrix& p : part) M += p;
+  const Eigen::SelfAdjointEigenSolver<Matrix> eig(M);
+  const Eigen::VectorXd lambda = eig.eigenvalues().reverse();  // largest first
+  Matrix Vecs = eig.eigenvectors().rowwise().reverse();
+  for (Index j = 0; j < S; ++j) {  // a fixed sign: the largest entry positive
+    Index at = 0;
+    Vecs.col(j).cwiseAbs().maxCoeff(&at);
+    if (Vecs(at, j) < 0) Vecs.col(j) = -Vecs.col(j);
+  }
+  const double count = double(std::max<size_t>(1, size_t(S) * V));
+  const double floor = 1e-12 * std::max(1.0, lambda.size() ? lambda(0) : 0.0);
+  Index usable = 0;
+  while (usable < S && lambda(usable) > floor) ++usable;
+  const Index room = std::min<Index>(usable, Index(tol.max_targets - b.deltas.size()));
+  // Fewest directions whose leftover energy meets the RMS margin.
+  double left = std::max(0.0, M.trace());
+  Index m = 0;
+  while (m < room && std::sqrt(left / count) > margin * tol.rms_mm) left -= lambda(m++);
+  // Then more until every sample vertex meets the max margin: the residual after
+  // m directions is R (I - V_m V_m^T).
+  const MatrixF Vf = Vecs.leftCols(room).cast<float>();
+  MatrixF Rm = R;
+  if (m > 0) Rm.noalias() -= (R * Vf.leftCols(m)) * Vf.leftCols(m).transpose();
+  auto samples_max = [&] {
+    double worst = 0;
+    for (Index c = 0; c < S; ++c) worst = std::max(worst, column_error(Rm.col(c).data(), V).max_mm);
+    return worst;
+  };
+  while (m < room && samples_max() > margin * tol.max_mm) {
+    const Eigen::VectorXf u = R * Vf.col(m);
+    Rm.noalias() -= u * Vf.col(m).transpose();
+    ++m;
+  }
+  for (Index j = 0; j < m; ++j) {
+    // Scaled so that a weight of 1 is the largest sampled amount of this
+    // component: the target is R v_j max|v_j| (R v_j = sigma_j u_j).
+    const Eigen::VectorXf t = R * (Vf.col(j) * Vf.col(j).cwiseAbs().maxCoeff());
+    std::vector<Vec3> target(V);
+    for (size_t i = 0; i < V; ++i) target[i] = t.segment<3>(Index(i * 3));
+    b.names.push_back("palpebraResidual" + std::to_string(j));
+    b.deltas.push_back(std::move(target));
   }
 }
 
-}  // namespace
+// Frames that missed the tolerance, kept (with their displacements) to learn from.
+struct Miss {
+  size_t frame = 0;
+  double score = 0;
+  std::vector<float> d;
+};
 
-namespace {
-MorphFit fit_all(const MorphBasis& basis, size_t frames, const DisplacementSource& source,
-                 std::vector<double>* frame_max) {
+// Worse first; equal scores by frame.
+bool worse(const Miss& a, const Miss& b) { return a.score > b.score || (a.score == b.score && a.frame < b.frame); }
+
+struct PassResult {
   MorphFit fit;
+  std::vector<Miss> misses;  // the worst few, by score then frame
+  size_t posed = 0;
+};
+
+// One pass over every frame: pose (or take the sample), fit, measure. Chunks of
+// `chunk` frames are the tasks; each writes its own slots, which are combined in
+// frame order afterwards.
+PassResult fit_pass(const MorphBasis& basis, size_t frames, const DisplacementSource& source,
+                    const std::vector<size_t>& cached_frames, const MatrixF* cached, const MorphTolerance& tol,
+                    const TaskRunner& run, size_t chunk, size_t keep_misses) {
   const Solver solver(basis);
-  std::vector<Vec3> d(basis.vertices.size());
+  const size_t V = basis.vertices.size(), K = basis.deltas.size();
+  chunk = std::max<size_t>(1, chunk);
+  const size_t tasks = (frames + chunk - 1) / chunk;
+  std::vector<Index> cache_col(frames, -1);
+  for (size_t j = 0; j < cached_frames.size(); ++j) cache_col[cached_frames[j]] = Index(j);
+  PassResult out;
+  out.fit.weights.assign(frames, std::vector<float>(K));
+  std::vector<ColumnError> errors(frames);
+  std::vector<std::vector<Miss>> misses(tasks);
+  std::vector<size_t> posed(tasks, 0);
+  constexpr size_t kMissesPerTask = 2;
+  run_tasks(run, tasks, [&](size_t t) {
+    const size_t f0 = t * chunk, n = std::min(chunk, frames - f0);
+    MatrixF D(Index(V * 3), Index(n));
+    for (size_t j = 0; j < n; ++j) {
+      const Index c = cache_col[f0 + j];
+      if (c >= 0) D.col(Index(j)) = cached->col(c);
+      else {
+        source(f0 + j, as_vec3(D.col(Index(j)).data(), V));
+        ++posed[t];
+      }
+    }
+    const MatrixF exact = keep_misses ? D : MatrixF();
+    const MatrixF W = solver.fit_in_place(D);
+    for (size_t j = 0; j < n; ++j) {
+      for (size_t k = 0; k < K; ++k) out.fit.weights[f0 + j][k] = W(Index(k), Index(j));
+      errors[f0 + j] = column_error(D.col(Index(j)).data(), V);
+      const double score = miss_score(errors[f0 + j], V, tol);
+      // A frame that misses is kept to learn from (unless it is a sample already).
+      if (keep_misses && score > 1 && cache_col[f0 + j] < 0) {
+        auto& mine = misses[t];
+        mine.push_back({f0 + j, score, {}});
+        std::sort(mine.begin(), mine.end(), worse);
+        if (mine.size() > kMissesPerTask) mine.pop_back();
+      }
+    }
+    for (Miss& m : misses[t]) {
+      const float* col = exact.col(Index(m.frame - f0)).data();
+      m.d.assign(col, col + V * 3);
+    }
+  });
   double sum_sq = 0;
-  if (frame_max) frame_max->assign(frames, 0.0);
   for (size_t f = 0; f < frames; ++f) {
-    source(f, d);
-    const Vector x = flatten(d);
-    const Vector w = solver.solve(x);
-    std::vector<float> wf(basis.deltas.size());
-    for (size_t k = 0; k < wf.size(); ++k) wf[k] = float(w(Eigen::Index(k)));
-    fit.weights.push_back(std::move(wf));
-    const Vector r = basis.deltas.empty() ? x : Vector(x - solver.B * w);
-    double m = 0;
-    accumulate_error(r, sum_sq, m);
-    fit.max_mm = std::max(fit.max_mm, m);
-    if (frame_max) (*frame_max)[f] = m;
+    sum_sq += errors[f].sum_sq;
+    if (errors[f].max_mm > out.fit.max_mm) {
+      out.fit.max_mm = errors[f].max_mm;
+      out.fit.worst_frame = f;
+    }
   }
-  const double count = double(std::max<size_t>(1, frames * basis.vertices.size()));
-  fit.rms_mm = std::sqrt(sum_sq / count);
-  return fit;
+  out.fit.rms_mm = std::sqrt(sum_sq / double(std::max<size_t>(1, frames * V)));
+  for (size_t t = 0; t < tasks; ++t) {
+    out.posed += posed[t];
+    for (Miss& m : misses[t]) out.misses.push_back(std::move(m));
+  }
+  std::sort(out.misses.begin(), out.misses.end(), worse);
+  if (out.misses.size() > keep_misses) out.misses.resize(keep_misses);
+  return out;
 }
+
+bool meets(const MorphFit& fit, const MorphTolerance& tol) { return fit.rms_mm <= tol.rms_mm && fit.max_mm <= tol.max_mm; }
+
 }  // namespace
 
-MorphFit fit_morph_weights(const MorphBasis& basis, size_t frames, const DisplacementSource& source) {
-  return fit_all(basis, frames, source, nullptr);
+MorphExport fit_morph_export(std::vector<uint32_t> vertices, std::vector<std::string> names,
+                             std::vector<std::vector<Vec3>> named, size_t frames, const DisplacementSource& source,
+                             const MorphExportOptions& o) {
+  MorphExport out;
+  out.named_targets = named.size();
+  MorphBasis named_only;
+  named_only.vertices = std::move(vertices);
+  named_only.names = std::move(names);
+  named_only.deltas = std::move(named);
+  const size_t V = named_only.vertices.size();
+  if (frames == 0 || V == 0) {
+    out.basis = std::move(named_only);
+    out.fit.weights.assign(frames, std::vector<float>(out.basis.deltas.size(), 0.f));
+    return out;
+  }
+  // The samples, posed once and kept.
+  std::vector<size_t> picks = pick_samples(frames, o.sample_frames, o.features);
+  MatrixF X(Index(V * 3), Index(picks.size()));
+  const size_t chunk = std::max<size_t>(1, o.chunk_frames);
+  run_tasks(o.run, (picks.size() + chunk - 1) / chunk, [&](size_t t) {
+    for (size_t j = t * chunk; j < std::min(picks.size(), (t + 1) * chunk); ++j)
+      source(picks[j], as_vec3(X.col(Index(j)).data(), V));
+  });
+  out.posed_frames = picks.size();
+  constexpr size_t kLearnPerPass = 32, kMaxPasses = 8;
+  for (;;) {
+    MorphBasis b = named_only;
+    add_residual_targets(b, X, o.tolerance, o.sample_margin, o.run);
+    const bool full = b.deltas.size() >= o.tolerance.max_targets;
+    const bool last = full || out.passes + 1 >= kMaxPasses;
+    PassResult pass = fit_pass(b, frames, source, picks, &X, o.tolerance, o.run, chunk, last ? 0 : kLearnPerPass);
+    ++out.passes;
+    out.posed_frames += pass.posed;
+    out.basis = std::move(b);
+    out.fit = std::move(pass.fit);
+    if (last || meets(out.fit, o.tolerance) || pass.misses.empty()) break;
+    // Learn from the frames that missed: they join the samples (in frame order).
+    std::vector<std::pair<size_t, const float*>> merged;
+    for (size_t j = 0; j < picks.size(); ++j) merged.emplace_back(picks[j], X.col(Index(j)).data());
+    for (const Miss& m : pass.misses) merged.emplace_back(m.frame, m.d.data());
+    std::sort(merged.begin(), merged.end(), [](const auto& a, const auto& c) { return a.first < c.first; });
+    MatrixF Y(X.rows(), Index(merged.size()));
+    picks.clear();
+    for (size_t j = 0; j < merged.size(); ++j) {
+      picks.push_back(merged[j].first);
+      Y.col(Index(j)) = Eigen::Map<const Eigen::VectorXf>(merged[j].second, X.rows());
+    }
+    X = std::move(Y);
+  }
+  out.sampled_frames = picks.size();
+  return out;
 }
 
 MorphBasis build_morph_basis(std::vector<uint32_t> vertices, std::vector<std::string> names,
                              std::vector<std::vector<Vec3>> named, size_t frames, const DisplacementSource& source,
                              const MorphTolerance& tol, size_t sample_frames) {
-  MorphBasis b;
-  b.vertices = std::move(vertices);
-  b.names = std::move(names);
-  b.deltas = std::move(named);
-  if (frames == 0 || b.vertices.empty()) return b;
-  // Evenly spaced sample frames for the PCA.
-  const size_t s = std::min(frames, std::max<size_t>(1, sample_frames));
-  std::vector<size_t> picks;
-  for (size_t i = 0; i < s; ++i) picks.push_back(i * frames / s);
-  std::vector<Vec3> d(b.vertices.size());
-  Matrix X(Eigen::Index(b.vertices.size()) * 3, Eigen::Index(s));
-  for (size_t i = 0; i < s; ++i) {
-    source(picks[i], d);
-    X.col(Eigen::Index(i)) = flatten(d);
-  }
-  int residual_index = 0;
-  while (b.deltas.size() < tol.max_targets) {
-    // Residuals of the samples against the current basis.
-    const Solver solver(b);
-    Matrix R(X.rows(), X.cols());
-    for (Eigen::Index c = 0; c < X.cols(); ++c) R.col(c) = solver.residual(X.col(c));
-    double sum_sq = 0, max_mm = 0;
-    for (Eigen::Index c = 0; c < R.cols(); ++c) accumulate_error(R.col(c), sum_sq, max_mm);
-    const double rms = std::sqrt(sum_sq / double(std::max<Eigen::Index>(1, R.size() / 3)));
-    if (rms <= tol.rms_mm && max_mm <= tol.max_mm) {
-      // The samples fit; check every frame, and learn from the worst ones if not.
-      std::vector<double> frame_max;
-      const MorphFit full = fit_all(b, frames, source, &frame_max);
-      if (full.rms_mm <= tol.rms_mm && full.max_mm <= tol.max_mm) break;
-      std::vector<size_t> order(frames);
-      for (size_t f = 0; f < frames; ++f) order[f] = f;
-      std::sort(order.begin(), order.end(), [&](size_t a, size_t c) { return frame_max[a] > frame_max[c] || (frame_max[a] == frame_max[c] && a < c); });
-      const size_t add = std::min<size_t>(16, frames);
-      const Eigen::Index old = X.cols();
-      X.conservativeResize(Eigen::NoChange, old + Eigen::Index(add));
-      for (size_t i = 0; i < add; ++i) {
-        source(order[i], d);
-        X.col(old + Eigen::Index(i)) = flatten(d);
-      }
-      continue;
-    }
-    // The leading principal direction of the residuals (via the small Gram
-    // matrix R^T R) becomes the next target.
-    Eigen::SelfAdjointEigenSolver<Matrix> eig(R.transpose() * R);
-    const Eigen::Index top = eig.eigenvalues().size() - 1;
-    if (top < 0 || eig.eigenvalues()(top) <= 1e-12) break;
-    Vector dir = R * eig.eigenvectors().col(top);
-    const double norm = dir.norm();
-    if (norm <= 0) break;
-    dir /= norm;
-    // Scale so a weight of 1 is the largest sampled amount of this component.
-    const double scale = (R.transpose() * dir).cwiseAbs().maxCoeff();
-    std::vector<Vec3> target(b.vertices.size());
-    for (size_t i = 0; i < target.size(); ++i)
-      target[i] = (dir.segment<3>(Eigen::Index(i * 3)) * scale).cast<float>();
-    b.names.push_back("palpebraResidual" + std::to_string(residual_index++));
-    b.deltas.push_back(std::move(target));
-  }
-  return b;
+  MorphExportOptions o;
+  o.tolerance = tol;
+  o.sample_frames = sample_frames;
+  return fit_morph_export(std::move(vertices), std::move(names), std::move(named), frames, source, o).basis;
+}
+
+MorphFit fit_morph_weights(const MorphBasis& basis, size_t frames, const DisplacementSource& source,
+                           const TaskRunner& run, size_t chunk_frames) {
+  return fit_pass(basis, frames, source, {}, nullptr, MorphTolerance{}, run, chunk_frames, 0).fit;
 }
 
 }  // namespace palpebra

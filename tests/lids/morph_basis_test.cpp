@@ -2,7 +2,10 @@
 // deformation within the export tolerance (0.05 mm RMS, 0.2 mm max).
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
+#include <cstring>
+#include <thread>
 
 #include "palpebra/lids/morph_basis.hpp"
 
@@ -50,4 +53,128 @@ TEST(MorphBasis, ANamedTargetAloneIsFittedExactly) {
   const MorphFit fit = fit_morph_weights(b, 50, only_u);
   EXPECT_NEAR(fit.weights[37][0], 0.37f, 1e-4f);
   EXPECT_LT(fit.max_mm, 1e-4);
+}
+
+// --- fit_morph_export: one streaming pass, honest error, the same bits on any
+// number of threads, and frames that miss the tolerance are learnt from.
+namespace {
+std::vector<uint32_t> all_vertices() {
+  std::vector<uint32_t> verts(kVerts);
+  for (size_t i = 0; i < kVerts; ++i) verts[i] = uint32_t(i);
+  return verts;
+}
+std::vector<Vec3> u_target() {
+  std::vector<Vec3> named(kVerts);
+  for (size_t i = 0; i < kVerts; ++i) named[i] = u_of(i);
+  return named;
+}
+// A shape that only frame `spike` has (1.5 mm at most): a rare event, like one blink.
+Vec3 w_of(size_t i) {
+  const float x = float(i) - 150.f;
+  return Vec3(0, 0, 1.5f * std::exp(-0.001f * x * x));
+}
+constexpr size_t kSpike = 37;
+void exact_with_spike(size_t f, std::span<Vec3> out) {
+  exact(f, out);
+  if (f == kSpike)
+    for (size_t i = 0; i < out.size(); ++i) out[i] += w_of(i);
+}
+// Runs the tasks on three threads that take them in whatever order they race to.
+void three_threads(size_t n, const std::function<void(size_t)>& task) {
+  std::atomic<size_t> next{0};
+  auto work = [&] {
+    for (size_t i = next++; i < n; i = next++) task(i);
+  };
+  std::thread a(work), b(work);
+  work();
+  a.join();
+  b.join();
+}
+// The reconstruction error recomputed independently, in double, from the basis
+// and the weights as they would be exported.
+std::pair<double, double> recomputed_error(const MorphExport& e, size_t frames, const DisplacementSource& src) {
+  double sum_sq = 0, worst = 0;
+  std::vector<Vec3> d(e.basis.vertices.size());
+  for (size_t f = 0; f < frames; ++f) {
+    src(f, d);
+    for (size_t i = 0; i < d.size(); ++i) {
+      Vec3d r = d[i].cast<double>();
+      for (size_t k = 0; k < e.basis.deltas.size(); ++k)
+        r -= double(e.fit.weights[f][k]) * e.basis.deltas[k][i].cast<double>();
+      sum_sq += r.squaredNorm();
+      worst = std::max(worst, r.norm());
+    }
+  }
+  return {std::sqrt(sum_sq / double(frames * d.size())), worst};
+}
+}  // namespace
+
+TEST(MorphExport, ReportedErrorIsTheErrorOfTheExportedWeightsOverEveryFrame) {
+  const MorphExport e = fit_morph_export(all_vertices(), {"eyeLookUpLeft"}, {u_target()}, kFrames, exact);
+  const auto [rms, worst] = recomputed_error(e, kFrames, exact);
+  EXPECT_NEAR(e.fit.rms_mm, rms, 1e-6);
+  EXPECT_NEAR(e.fit.max_mm, worst, 1e-5);
+  EXPECT_LE(e.fit.rms_mm, 0.05);
+  EXPECT_LE(e.fit.max_mm, 0.2);
+  EXPECT_GT(e.fit.max_mm, 0.0);  // a nonlinear deformation is not fitted exactly
+}
+
+TEST(MorphExport, EachFrameIsPosedOnceWhenTheSamplesFitEveryFrame) {
+  size_t calls = 0;
+  const DisplacementSource counted = [&](size_t f, std::span<Vec3> out) {
+    ++calls;
+    exact(f, out);
+  };
+  MorphExportOptions o;
+  o.sample_frames = 40;
+  const MorphExport e = fit_morph_export(all_vertices(), {"eyeLookUpLeft"}, {u_target()}, kFrames, counted, o);
+  EXPECT_EQ(e.passes, 1u);
+  EXPECT_EQ(e.sampled_frames, 40u);
+  EXPECT_EQ(calls, kFrames);
+  EXPECT_EQ(e.posed_frames, kFrames);
+  EXPECT_LE(e.fit.max_mm, 0.2);
+}
+
+TEST(MorphExport, AFrameTheSamplesMissIsLearntFromInASecondPass) {
+  // 40 evenly spaced samples (every 5th frame) do not see frame 37's extra shape.
+  MorphExportOptions o;
+  o.sample_frames = 40;
+  const MorphExport e = fit_morph_export(all_vertices(), {"eyeLookUpLeft"}, {u_target()}, kFrames, exact_with_spike, o);
+  EXPECT_EQ(e.passes, 2u);
+  EXPECT_EQ(e.sampled_frames, 41u);
+  EXPECT_LE(e.fit.max_mm, 0.2);
+  EXPECT_LE(e.fit.rms_mm, 0.05);
+  const auto [rms, worst] = recomputed_error(e, kFrames, exact_with_spike);
+  EXPECT_NEAR(e.fit.max_mm, worst, 1e-5);
+  EXPECT_NEAR(e.fit.rms_mm, rms, 1e-6);
+}
+
+TEST(MorphExport, FeaturesLetTheSamplesCatchARareStateInOnePass) {
+  // The same clip, but the frames' features say frame 37 is unlike the others:
+  // the farthest-point half of the samples picks it.
+  MorphExportOptions o;
+  o.sample_frames = 40;
+  for (size_t f = 0; f < kFrames; ++f)
+    o.features.push_back({3.0 * std::sin(0.07 * double(f)), f == kSpike ? 50.0 : 0.0});
+  const MorphExport e = fit_morph_export(all_vertices(), {"eyeLookUpLeft"}, {u_target()}, kFrames, exact_with_spike, o);
+  EXPECT_EQ(e.passes, 1u);
+  EXPECT_EQ(e.posed_frames, kFrames);
+  EXPECT_LE(e.fit.max_mm, 0.2);
+}
+
+TEST(MorphExport, ParallelTasksGiveTheSameBitsAsOneThread) {
+  MorphExportOptions one, three;
+  one.sample_frames = three.sample_frames = 40;
+  one.chunk_frames = three.chunk_frames = 7;
+  three.run = three_threads;
+  const DisplacementSource src = exact_with_spike;  // two passes: both paths exercised
+  const MorphExport a = fit_morph_export(all_vertices(), {"eyeLookUpLeft"}, {u_target()}, kFrames, src, one);
+  const MorphExport b = fit_morph_export(all_vertices(), {"eyeLookUpLeft"}, {u_target()}, kFrames, src, three);
+  ASSERT_EQ(a.basis.names, b.basis.names);
+  ASSERT_EQ(a.basis.deltas.size(), b.basis.deltas.size());
+  for (size_t k = 0; k < a.basis.deltas.size(); ++k)
+    EXPECT_EQ(std::memcmp(a.basis.deltas[k].data(), b.basis.deltas[k].data(), kVerts * sizeof(Vec3)), 0) << k;
+  for (size_t f = 0; f < kFrames; ++f) EXPECT_EQ(a.fit.weights[f], b.fit.weights[f]) << f;
+  EXPECT_EQ(a.fit.rms_mm, b.fit.rms_mm);
+  EXPECT_EQ(a.fit.max_mm, b.fit.max_mm);
 }
