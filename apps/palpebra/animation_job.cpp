@@ -52,7 +52,11 @@ std::vector<double> frame_features(const FrameState& f) {
 Result<GlbReport> write_animation_glb(const std::string& path, const Head& head, const EyelidEngine& engine,
                                       const Animation& anim) {
   const std::vector<uint32_t> verts = lid_vertices(head, engine);
-  Mesh scratch = head.mesh;
+  // Only positions are read back, so the scratch mesh has no normals and pose()
+  // skips refreshing them (about a fifth of its time).
+  Mesh rest_positions = head.mesh;
+  rest_positions.normals.clear();
+  Mesh scratch = rest_positions;
   // ARKit-style named targets, one eye at a time, the other at rest. The angles
   // are ARKit's full scale in io/livelink_csv.hpp (30°); "In" is toward the nose.
   std::vector<std::string> names;
@@ -70,14 +74,14 @@ Result<GlbReport> write_animation_glb(const std::string& path, const Head& head,
       s.gaze[side] = {sh.yaw, sh.pitch};
       s.blink[size_t(side)] = sh.blink;
       std::vector<Vec3> d(verts.size());
-      scratch = head.mesh;
+      scratch = rest_positions;
       displacement(head, engine, s, verts, scratch, d);
       names.push_back(std::string(sh.name) + suffix);
       named.push_back(std::move(d));
     }
   }
   // Every frame is posed once.
-  scratch = head.mesh;
+  scratch = rest_positions;
   const DisplacementSource source = [&](size_t f, std::span<Vec3> out) {
     displacement(head, engine, lid_state_of(anim.frames[f]), verts, scratch, out);
   };
