@@ -1,6 +1,7 @@
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(TBB REQUIRED)  # the export fit runs its chunks in parallel (parallel_tasks.cpp)
 file(GLOB PALPEBRA_CLI_SOURCES CONFIGURE_DEPENDS *.cpp)
 # `palpebra bench` shares its case bodies with the Google Benchmark suite.
 list(APPEND PALPEBRA_CLI_SOURCES ${PROJECT_SOURCE_DIR}/bench/bench_cases.cpp)
@@ -10,7 +11,7 @@ target_include_directories(palpebra_cli PRIVATE ${PROJECT_SOURCE_DIR}/bench)
 get_filename_component(PALPEBRA_CLI_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" ABSOLUTE)
 target_compile_definitions(palpebra_cli PRIVATE PALPEBRA_SHARED_DIR="${PALPEBRA_CLI_SHARED_DIR}")
 target_link_libraries(palpebra_cli PRIVATE palpebra palpebra_io palpebra_render CLI11::CLI11 nlohmann_json::nlohmann_json
-                      Threads::Threads)
+                      Threads::Threads TBB::tbb)
 palpebra_warnings(palpebra_cli)
 # `evaluate` looks for the ICT-FaceKit beside the source tree when ../shared is not beside the working folder.
 get_filename_component(PALPEBRA_DEFAULT_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" ABSOLUTE)

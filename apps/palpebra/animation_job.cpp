@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <tbb/enumerable_thread_specific.h>
 
 #include "palpebra/eyes/eye_pose.hpp"
 #include "palpebra/io/gltf_animation.hpp"
@@ -12,6 +13,7 @@
 #include "palpebra/lids/morph_basis.hpp"
 #include "palpebra/render/progress_bar.hpp"
 #include "palpebra/render/video_writer.hpp"
+#include "parallel_tasks.hpp"
 
 namespace palpebra::cli {
 
@@ -80,12 +82,14 @@ Result<GlbReport> write_animation_glb(const std::string& path, const Head& head,
       named.push_back(std::move(d));
     }
   }
-  // Every frame is posed once.
-  scratch = rest_positions;
+  // Every frame is posed once, on all cores, each thread into its own scratch
+  // mesh (pose() is a pure function of the state).
+  tbb::enumerable_thread_specific<Mesh> scratch_of_thread(rest_positions);
   const DisplacementSource source = [&](size_t f, std::span<Vec3> out) {
-    displacement(head, engine, lid_state_of(anim.frames[f]), verts, scratch, out);
+    displacement(head, engine, lid_state_of(anim.frames[f]), verts, scratch_of_thread.local(), out);
   };
   MorphExportOptions options;
+  options.run = run_parallel_tasks;
   options.features.reserve(anim.frames.size());
   for (const FrameState& f : anim.frames) options.features.push_back(frame_features(f));
   const size_t named_count = names.size();
