@@ -159,23 +159,29 @@ Result<void> write_animation_frames(const std::string& directory, const Head& he
 
 Result<void> write_animation_state_csv(const std::string& path, const Head& head, const EyelidEngine& engine,
                                        const Animation& anim) {
-  Mesh posed = head.mesh;
-  std::vector<io::StateRow> rows;
-  rows.reserve(anim.frames.size());
+  // The rows are measured on all cores, each thread posing into its own
+  // positions-only mesh (the measurements read positions), each row in its slot.
+  Mesh rest_positions = head.mesh;
+  rest_positions.normals.clear();
+  tbb::enumerable_thread_specific<Mesh> posed_of_thread(rest_positions);
+  std::vector<io::StateRow> rows(anim.frames.size());
   const std::vector<uint32_t> none;  // clearance is not part of the state CSV
-  for (const FrameState& f : anim.frames) {
-    const LidState s = lid_state_of(f);
-    engine.pose(s, posed);
-    io::StateRow row;
-    row.t_s = f.t_s;
-    for (int e = 0; e < 2; ++e) {
-      const EyeMeasurement m = measure_eye(head.mesh, posed, head.rig.eyes[size_t(e)], f.gaze.eye[size_t(e)], none);
-      row.eyes[size_t(e)] = {f.gaze.eye[size_t(e)].yaw_deg, f.gaze.eye[size_t(e)].pitch_deg, f.blink[size_t(e)],
-                             m.upper_lid_mm, m.lower_lid_mm, m.aperture_mm};
+  constexpr size_t kChunk = 32;
+  run_parallel_tasks((rows.size() + kChunk - 1) / kChunk, [&](size_t t) {
+    Mesh& posed = posed_of_thread.local();
+    for (size_t i = t * kChunk; i < std::min(rows.size(), (t + 1) * kChunk); ++i) {
+      const FrameState& f = anim.frames[i];
+      engine.pose(lid_state_of(f), posed);
+      io::StateRow& row = rows[i];
+      row.t_s = f.t_s;
+      for (int e = 0; e < 2; ++e) {
+        const EyeMeasurement m = measure_eye(head.mesh, posed, head.rig.eyes[size_t(e)], f.gaze.eye[size_t(e)], none);
+        row.eyes[size_t(e)] = {f.gaze.eye[size_t(e)].yaw_deg, f.gaze.eye[size_t(e)].pitch_deg, f.blink[size_t(e)],
+                               m.upper_lid_mm, m.lower_lid_mm, m.aperture_mm};
+      }
+      row.events = behaviour_event_names(f.events);
     }
-    row.events = behaviour_event_names(f.events);
-    rows.push_back(std::move(row));
-  }
+  });
   return io::write_state_csv(path, rows);
 }
 
