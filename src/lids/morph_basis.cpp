@@ -60,17 +60,22 @@ struct ColumnError {
   double sum_sq = 0, max_mm = 0;
 };
 
-// Per-vertex error norms of one residual column (3V floats), in vertex order.
+// Per-vertex error norms of one residual column (3V floats): squared norms in
+// float, summed in blocks of 256 vertices, the blocks summed in double, all in
+// vertex order.
 ColumnError column_error(const float* r, size_t vertices) {
   ColumnError e;
-  double worst_sq = 0;
-  for (size_t i = 0; i < vertices; ++i) {
-    const double x = r[i * 3], y = r[i * 3 + 1], z = r[i * 3 + 2];
-    const double e2 = x * x + y * y + z * z;
-    e.sum_sq += e2;
-    worst_sq = std::max(worst_sq, e2);
+  float worst_sq = 0;
+  for (size_t i0 = 0; i0 < vertices; i0 += 256) {
+    float block = 0;
+    for (size_t i = i0; i < std::min(vertices, i0 + 256); ++i) {
+      const float e2 = r[i * 3] * r[i * 3] + r[i * 3 + 1] * r[i * 3 + 1] + r[i * 3 + 2] * r[i * 3 + 2];
+      block += e2;
+      worst_sq = std::max(worst_sq, e2);
+    }
+    e.sum_sq += double(block);
   }
-  e.max_mm = std::sqrt(worst_sq);
+  e.max_mm = std::sqrt(double(worst_sq));
   return e;
 }
 
@@ -83,7 +88,7 @@ double miss_score(const ColumnError& e, size_t vertices, const MorphTolerance& t
 // The sample frames: half evenly spaced in time, then the frames farthest (in
 // feature space) from every frame chosen so far; ties go to the earlier frame.
 std::vector<size_t> pick_samples(size_t frames, size_t wanted, const std::vector<std::vector<double>>& features) {
-  const size_t s = std::min(frames, std::max<size_t>(1, wanted));
+  const size_t s = std::min({frames, std::max<size_t>(1, wanted), std::max<size_t>(64, frames / 8)});
   const bool farthest = features.size() == frames && s < frames;
   const size_t even = farthest ? std::max<size_t>(1, s / 2) : s;
   std::vector<char> chosen(frames, 0);

@@ -59,10 +59,11 @@ struct MorphFit {
 
 struct MorphExportOptions {
   MorphTolerance tolerance;
-  // Frames the residual targets are learnt from: half evenly spaced in time,
-  // half the frames farthest from those chosen so far in `features` (evenly
-  // spaced only when `features` is empty). More samples fit better and cost
-  // time and memory (3 floats per vertex per sample).
+  // Frames the residual targets are learnt from, at most (and at most an eighth
+  // of the clip beyond the first 64): half evenly spaced in time, half the
+  // frames farthest from those chosen so far in `features` (evenly spaced only
+  // when `features` is empty). More samples fit better and cost time and
+  // memory (3 floats per vertex per sample).
   size_t sample_frames = 240;
   // The samples must fit within this fraction of the tolerance, so that the
   // frames between them meet it too.
