@@ -9,6 +9,7 @@
 // measured in the same run, so they hold on a noisy machine.
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -142,8 +143,12 @@ int run_bench(const BenchOptions& o) {
   }
 
   // --- export: an idle clip simulated and written as an animated .glb (60 s at
-  // 60 fps; 5 s with --quick), on the first head, palpebra method.
-  double export_s = -1, export_clip_s = quick ? 5 : 60;
+  // 60 fps; 5 s with --quick), on the first head, palpebra method. Wall and
+  // process CPU seconds (all threads): on a shared machine the CPU time is the
+  // steadier number.
+  double export_s = -1, export_cpu_s = -1, export_clip_s = quick ? 5 : 60;
+  size_t export_frames = 0;
+  GlbReport export_report;
   {
     const bench::BenchHead& h = *heads.front();
     BehaviourSpec spec;
@@ -154,11 +159,16 @@ int run_bench(const BenchOptions& o) {
         std::filesystem::temp_directory_path() / ("palpebra_bench_export_" + std::to_string(::getpid()) + ".glb");
     log("timing the export of a " + std::to_string(int(export_clip_s)) + " s clip");
     const auto t0 = std::chrono::steady_clock::now();
+    const std::clock_t c0 = std::clock();
     Result<std::vector<FrameState>> frames = simulate(spec, h.head.rig.eyeballs());
     if (frames) {
+      export_frames = frames->size();
       const Animation anim{spec.fps, std::move(*frames)};
-      if (write_animation_glb(glb.string(), h.head, h.engine(LidMethod::palpebra), anim))
+      if (Result<GlbReport> r = write_animation_glb(glb.string(), h.head, h.engine(LidMethod::palpebra), anim)) {
         export_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        export_cpu_s = double(std::clock() - c0) / CLOCKS_PER_SEC;
+        export_report = *r;
+      }
     }
     std::error_code ec;
     std::filesystem::remove(glb, ec);
@@ -270,7 +280,11 @@ int run_bench(const BenchOptions& o) {
   std::printf("behaviour engine: %.0fx real time\n", behaviour_x);
   if (auto_rig_ms >= 0) std::printf("auto-rig (ict): %.1f ms\n", auto_rig_ms);
   if (export_s >= 0)
-    std::printf("export: a %.0f s clip at 60 fps simulated and written as .glb in %.1f s\n", export_clip_s, export_s);
+    std::printf("export: a %.0f s clip at 60 fps (%zu frames) simulated and written as .glb in %.1f s (%.1f s CPU); "
+                "%zu morph targets, fit %.4f mm RMS, %.4f mm max; %zu poses in %zu pass%s\n",
+                export_clip_s, export_frames, export_s, export_cpu_s, export_report.targets, export_report.rms_mm,
+                export_report.max_mm, export_report.posed_frames, export_report.passes,
+                export_report.passes == 1 ? "" : "es");
   std::printf("\nratios (same run):\n");
   for (const auto& [head, r] : ratio)
     std::printf("  %-12s palpebra/memcpy %.2f   dense/palpebra %.2f   naive-waters/palpebra %.1f\n", head.c_str(),
@@ -313,7 +327,19 @@ int run_bench(const BenchOptions& o) {
     j["behaviour"] = {{"realtime_x", behaviour_x}};
     if (auto_rig_ms >= 0) j["auto_rig"] = {{"head", "ict"}, {"ms", auto_rig_ms}};
     if (export_s >= 0)
-      j["export"] = {{"head", heads.front()->name}, {"clip_s", export_clip_s}, {"fps", 60}, {"wall_s", export_s}};
+      j["export"] = {{"head", heads.front()->name},
+                     {"clip_s", export_clip_s},
+                     {"fps", 60},
+                     {"frames", export_frames},
+                     {"wall_s", export_s},
+                     {"cpu_s", export_cpu_s},
+                     {"targets", export_report.targets},
+                     {"named_targets", export_report.named_targets},
+                     {"rms_mm", export_report.rms_mm},
+                     {"max_mm", export_report.max_mm},
+                     {"sampled_frames", export_report.sampled_frames},
+                     {"posed_frames", export_report.posed_frames},
+                     {"passes", export_report.passes}};
     j["targets"] = nlohmann::ordered_json::array();
     for (const Target& t : targets)
       j["targets"].push_back({{"what", t.what}, {"head", t.head}, {"value", t.value},

@@ -48,6 +48,17 @@ TEST(BenchCommand, QuickJsonHasTheStableKeysForEveryCase) {
   EXPECT_TRUE(j["crowd"]["head_frames_per_s"].is_number());
   EXPECT_TRUE(j["behaviour"]["realtime_x"].is_number());
   EXPECT_TRUE(j["machine"]["cpu"].is_string());
+  // The export of a 5 s clip at 60 fps (frames 0..300): timed, within the
+  // morph-basis tolerance (0.05 mm RMS, 0.2 mm max), each frame posed once.
+  ASSERT_TRUE(j.contains("export"));
+  const auto& e = j["export"];
+  EXPECT_EQ(e["frames"], 301);
+  EXPECT_GT(e["wall_s"].get<double>(), 0);
+  EXPECT_GT(e["cpu_s"].get<double>(), 0);
+  EXPECT_LE(e["rms_mm"].get<double>(), 0.05);
+  EXPECT_LE(e["max_mm"].get<double>(), 0.2);
+  EXPECT_GE(e["targets"].get<int>(), e["named_targets"].get<int>());
+  if (e["passes"] == 1) EXPECT_EQ(e["posed_frames"], 301);
   std::filesystem::remove(json_path);
 }
 
