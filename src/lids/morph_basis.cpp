@@ -61,19 +61,21 @@ struct ColumnError {
 };
 
 // Per-vertex error norms of one residual column (3V floats): squared norms in
-// float, summed in blocks of 256 vertices, the blocks summed in double, all in
-// vertex order.
+// float, 256 vertices at a time into an aligned buffer whose sum (float, Eigen's
+// fixed packet order) and maximum are taken there; the block sums are added in
+// double, in vertex order.
 ColumnError column_error(const float* r, size_t vertices) {
+  constexpr size_t kBlock = 256;
+  Eigen::Array<float, kBlock, 1> e2;
   ColumnError e;
   float worst_sq = 0;
-  for (size_t i0 = 0; i0 < vertices; i0 += 256) {
-    float block = 0;
-    for (size_t i = i0; i < std::min(vertices, i0 + 256); ++i) {
-      const float e2 = r[i * 3] * r[i * 3] + r[i * 3 + 1] * r[i * 3 + 1] + r[i * 3 + 2] * r[i * 3 + 2];
-      block += e2;
-      worst_sq = std::max(worst_sq, e2);
-    }
-    e.sum_sq += double(block);
+  for (size_t i0 = 0; i0 < vertices; i0 += kBlock) {
+    const size_t n = std::min(kBlock, vertices - i0);
+    const float* p = r + i0 * 3;
+    for (size_t i = 0; i < n; ++i) e2[Index(i)] = p[i * 3] * p[i * 3] + p[i * 3 + 1] * p[i * 3 + 1] + p[i * 3 + 2] * p[i * 3 + 2];
+    for (size_t i = n; i < kBlock; ++i) e2[Index(i)] = 0;
+    e.sum_sq += double(e2.sum());
+    worst_sq = std::max(worst_sq, e2.maxCoeff());
   }
   e.max_mm = std::sqrt(double(worst_sq));
   return e;
