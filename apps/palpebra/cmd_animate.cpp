@@ -95,8 +95,11 @@ int run_animate(const AnimateOptions& o) {
   if (!o.out.empty()) {
     Result<GlbReport> r = write_animation_glb(o.out, *head, *engine, anim);
     if (!r) return fail(r.error().message);
-    std::fprintf(stderr, "palpebra animate: wrote %s (%zu morph targets, %zu named; fit %.4f mm RMS, %.4f mm max)\n",
-                 o.out.c_str(), r->targets, r->named_targets, r->rms_mm, r->max_mm);
+    std::fprintf(stderr,
+                 "palpebra animate: wrote %s (%zu morph targets, %zu named; fit %.4f mm RMS, %.4f mm max; %zu poses in "
+                 "%zu pass%s)\n",
+                 o.out.c_str(), r->targets, r->named_targets, r->rms_mm, r->max_mm, r->posed_frames, r->passes,
+                 r->passes == 1 ? "" : "es");
   }
   if (!o.csv.empty()) {
     if (Result<void> r = write_animation_state_csv(o.csv, *head, *engine, anim); !r) return fail(r.error().message);

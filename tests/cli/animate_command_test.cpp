@@ -3,8 +3,11 @@
 // Live Link Face export then import reproduces the eyes; bad rows name the line.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -90,6 +93,45 @@ TEST(AnimateCommand, GlbPassesTheKhronosValidator) {
   const auto j = nlohmann::json::parse(out.substr(0, out.find('\n')));
   EXPECT_EQ(j["errors"], 0) << out;
   EXPECT_EQ(j["warnings"], 0) << out;
+}
+
+// A clip longer than the morph-basis samples (10 s at 60 fps: 601 frames, 75 of
+// them samples, the rest posed in the streaming pass on all cores): the same
+// bytes twice, the fit within 0.05 mm RMS and 0.2 mm max, every frame posed once
+// when one pass fits.
+TEST(AnimateCommand, LongerClipGivesTheSameBytesTwiceAndPosesEachFrameOnce) {
+  const fs::path dir = cli_scratch("animate_long_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::ofstream(dir / "long.toml") << "duration_s = 10\nfps = 60\nseed = 3\nmode = \"talking\"\n";
+  std::array<std::string, 2> glb, csv, err;
+  for (size_t i = 0; i < 2; ++i) {
+    const fs::path out = dir / (i == 0 ? "a0" : "a1");
+    const auto r = run_cli("animate --spec '" + (dir / "long.toml").string() + "' --out '" + out.string() +
+                           ".glb' --csv '" + out.string() + ".csv'");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    glb[i] = slurp(out.string() + ".glb");
+    csv[i] = slurp(out.string() + ".csv");
+    err[i] = r.err;
+  }
+  EXPECT_EQ(glb[0], glb[1]);
+  EXPECT_EQ(csv[0], csv[1]);
+  double rms = 1, worst = 1;
+  size_t poses = 0, passes = 0;
+  const size_t at = err[0].find("fit ");
+  ASSERT_NE(at, std::string::npos) << err[0];
+  ASSERT_EQ(std::sscanf(err[0].c_str() + at, "fit %lf mm RMS, %lf mm max; %zu poses in %zu pass", &rms, &worst, &poses,
+                        &passes), 4)
+      << err[0];
+  EXPECT_LE(rms, 0.05);
+  EXPECT_LE(worst, 0.2);
+  EXPECT_GE(poses, 601u);
+  if (passes == 1) {
+    EXPECT_EQ(poses, 601u);
+  }
+  auto anim = palpebra::io::read_animated_gltf(dir / "a0.glb");
+  ASSERT_TRUE(anim.ok()) << anim.error().message;
+  EXPECT_EQ(anim->frame_count, 601u);
+  EXPECT_EQ(anim->weights.size(), 601u);
 }
 
 // Live Link Face: export, then import through the CLI, reproduces yaw, pitch and blink.

@@ -58,7 +58,9 @@ TEST(BenchCommand, QuickJsonHasTheStableKeysForEveryCase) {
   EXPECT_LE(e["rms_mm"].get<double>(), 0.05);
   EXPECT_LE(e["max_mm"].get<double>(), 0.2);
   EXPECT_GE(e["targets"].get<int>(), e["named_targets"].get<int>());
-  if (e["passes"] == 1) EXPECT_EQ(e["posed_frames"], 301);
+  if (e["passes"] == 1) {
+    EXPECT_EQ(e["posed_frames"], 301);
+  }
   std::filesystem::remove(json_path);
 }
 
