@@ -72,7 +72,8 @@ ColumnError column_error(const float* r, size_t vertices) {
   for (size_t i0 = 0; i0 < vertices; i0 += kBlock) {
     const size_t n = std::min(kBlock, vertices - i0);
     const float* p = r + i0 * 3;
-    for (size_t i = 0; i < n; ++i) e2[Index(i)] = p[i * 3] * p[i * 3] + p[i * 3 + 1] * p[i * 3 + 1] + p[i * 3 + 2] * p[i * 3 + 2];
+    for (size_t i = 0; i < n; ++i)
+      e2[Index(i)] = p[i * 3] * p[i * 3] + p[i * 3 + 1] * p[i * 3 + 1] + p[i * 3 + 2] * p[i * 3 + 2];
     for (size_t i = n; i < kBlock; ++i) e2[Index(i)] = 0;
     e.sum_sq += double(e2.sum());
     worst_sq = std::max(worst_sq, e2.maxCoeff());
@@ -186,11 +187,10 @@ void add_residual_targets(MorphBasis& b, const MatrixF& X, const MorphTolerance&
   }
 }
 
-// Frames that missed the tolerance, kept (with their displacements) to learn from.
+// A frame that missed the tolerance, to learn from.
 struct Miss {
   size_t frame = 0;
   double score = 0;
-  std::vector<float> d;
 };
 
 // Worse first; equal scores by frame.
@@ -231,7 +231,6 @@ PassResult fit_pass(const MorphBasis& basis, size_t frames, const DisplacementSo
         ++posed[t];
       }
     }
-    const MatrixF exact = keep_misses ? D : MatrixF();
     const MatrixF W = solver.fit_in_place(D);
     for (size_t j = 0; j < n; ++j) {
       for (size_t k = 0; k < K; ++k) out.fit.weights[f0 + j][k] = W(Index(k), Index(j));
@@ -240,14 +239,10 @@ PassResult fit_pass(const MorphBasis& basis, size_t frames, const DisplacementSo
       // A frame that misses is kept to learn from (unless it is a sample already).
       if (keep_misses && score > 1 && cache_col[f0 + j] < 0) {
         auto& mine = misses[t];
-        mine.push_back({f0 + j, score, {}});
+        mine.push_back({f0 + j, score});
         std::sort(mine.begin(), mine.end(), worse);
         if (mine.size() > kMissesPerTask) mine.pop_back();
       }
-    }
-    for (Miss& m : misses[t]) {
-      const float* col = exact.col(Index(m.frame - f0)).data();
-      m.d.assign(col, col + V * 3);
     }
   });
   double sum_sq = 0;
@@ -268,7 +263,9 @@ PassResult fit_pass(const MorphBasis& basis, size_t frames, const DisplacementSo
   return out;
 }
 
-bool meets(const MorphFit& fit, const MorphTolerance& tol) { return fit.rms_mm <= tol.rms_mm && fit.max_mm <= tol.max_mm; }
+bool meets(const MorphFit& fit, const MorphTolerance& tol) {
+  return fit.rms_mm <= tol.rms_mm && fit.max_mm <= tol.max_mm;
+}
 
 }  // namespace
 
@@ -308,17 +305,21 @@ MorphExport fit_morph_export(std::vector<uint32_t> vertices, std::vector<std::st
     out.basis = std::move(b);
     out.fit = std::move(pass.fit);
     if (last || meets(out.fit, o.tolerance) || pass.misses.empty()) break;
-    // Learn from the frames that missed: they join the samples (in frame order).
-    std::vector<std::pair<size_t, const float*>> merged;
-    for (size_t j = 0; j < picks.size(); ++j) merged.emplace_back(picks[j], X.col(Index(j)).data());
-    for (const Miss& m : pass.misses) merged.emplace_back(m.frame, m.d.data());
-    std::sort(merged.begin(), merged.end(), [](const auto& a, const auto& c) { return a.first < c.first; });
-    MatrixF Y(X.rows(), Index(merged.size()));
-    picks.clear();
-    for (size_t j = 0; j < merged.size(); ++j) {
-      picks.push_back(merged[j].first);
-      Y.col(Index(j)) = Eigen::Map<const Eigen::VectorXf>(merged[j].second, X.rows());
-    }
+    // Learn from the frames that missed: posed again (a few), they join the
+    // samples in frame order.
+    std::vector<size_t> all = picks;
+    for (const Miss& m : pass.misses) all.push_back(m.frame);
+    std::sort(all.begin(), all.end());
+    std::vector<Index> old_col(frames, -1);
+    for (size_t j = 0; j < picks.size(); ++j) old_col[picks[j]] = Index(j);
+    MatrixF Y(X.rows(), Index(all.size()));
+    for (size_t j = 0; j < all.size(); ++j)
+      if (old_col[all[j]] >= 0) Y.col(Index(j)) = X.col(old_col[all[j]]);
+    run_tasks(o.run, all.size(), [&](size_t j) {
+      if (old_col[all[j]] < 0) source(all[j], as_vec3(Y.col(Index(j)).data(), V));
+    });
+    out.posed_frames += pass.misses.size();
+    picks = std::move(all);
     X = std::move(Y);
   }
   out.sampled_frames = picks.size();

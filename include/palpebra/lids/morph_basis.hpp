@@ -15,7 +15,7 @@
 // posed, fitted and measured in one streaming pass of fixed-size chunks (which
 // may run in parallel; results are combined in frame order, so the output does
 // not depend on the thread count). Only when some frame misses the tolerance are
-// its displacements added to the samples and the pass repeated.
+// the worst such frames posed again, added to the samples, and the pass repeated.
 #pragma once
 
 #include <cstddef>
@@ -81,7 +81,7 @@ struct MorphExport {
   size_t named_targets = 0;
   size_t sampled_frames = 0;  // frames the residual targets were learnt from
   size_t passes = 0;          // streaming passes over every frame (1 unless a frame missed the tolerance)
-  size_t posed_frames = 0;    // calls of `source` (each frame once per pass; samples once)
+  size_t posed_frames = 0;    // calls of `source`: samples once, other frames once per pass, misses once more
 };
 
 // The export fit: the basis (`named` targets first, then residual targets until
