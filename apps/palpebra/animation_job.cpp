@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <tbb/enumerable_thread_specific.h>
 
 #include "palpebra/eyes/eye_pose.hpp"
 #include "palpebra/io/gltf_animation.hpp"
@@ -12,6 +13,7 @@
 #include "palpebra/lids/morph_basis.hpp"
 #include "palpebra/render/progress_bar.hpp"
 #include "palpebra/render/video_writer.hpp"
+#include "parallel_tasks.hpp"
 
 namespace palpebra::cli {
 
@@ -37,6 +39,21 @@ void displacement(const Head& head, const EyelidEngine& engine, const LidState& 
   for (size_t i = 0; i < verts.size(); ++i) out[i] = scratch.positions[verts[i]] - head.mesh.positions[verts[i]];
 }
 
+// What drives the lid deformation in a frame, for choosing the frames the
+// basis is learnt from: per eye gaze, lid pitch (degrees) and blink (1 closed
+// ~ 40 degrees of lid travel) and expression.
+std::vector<double> frame_features(const FrameState& f) {
+  std::vector<double> x;
+  for (size_t e = 0; e < 2; ++e)
+    x.insert(x.end(), {f.gaze.eye[e].yaw_deg, f.gaze.eye[e].pitch_deg, f.lid_pitch_deg[e][0], f.lid_pitch_deg[e][1],
+                       40.0 * f.blink[e]});
+  // Expression intensities (1 ~ 10 degrees of lid travel), so the samples cover
+  // the expressive states too.
+  for (const auto& au : f.expression.intensity)
+    for (double w : au) x.push_back(10.0 * w);
+  return x;
+}
+
 }  // namespace
 
 Result<GlbReport> write_animation_glb(const std::string& path, const Head& head, const EyelidEngine& engine,
@@ -44,7 +61,11 @@ Result<GlbReport> write_animation_glb(const std::string& path, const Head& head,
   bool expressive = false;
   for (const FrameState& f : anim.frames) expressive = expressive || !f.expression.is_zero();
   const std::vector<uint32_t> verts = lid_vertices(head, engine, expressive);
-  Mesh scratch = head.mesh;
+  // Only positions are read back, so the scratch mesh has no normals and pose()
+  // skips refreshing them (about a fifth of its time).
+  Mesh rest_positions = head.mesh;
+  rest_positions.normals.clear();
+  Mesh scratch = rest_positions;
   // ARKit-style named targets, one eye at a time, the other at rest. The angles
   // are ARKit's full scale in io/livelink_csv.hpp (30°); "In" is toward the nose.
   std::vector<std::string> names;
@@ -62,7 +83,7 @@ Result<GlbReport> write_animation_glb(const std::string& path, const Head& head,
       s.gaze[side] = {sh.yaw, sh.pitch};
       s.blink[size_t(side)] = sh.blink;
       std::vector<Vec3> d(verts.size());
-      scratch = head.mesh;
+      scratch = rest_positions;
       displacement(head, engine, s, verts, scratch, d);
       names.push_back(std::string(sh.name) + suffix);
       named.push_back(std::move(d));
@@ -85,28 +106,42 @@ Result<GlbReport> write_animation_glb(const std::string& path, const Head& head,
         if (sh.per_side) s.expression.at(sh.au, side) = 1;
         else s.expression.set(sh.au, 1);
         std::vector<Vec3> d(verts.size());
-        scratch = head.mesh;
+        scratch = rest_positions;
         displacement(head, engine, s, verts, scratch, d);
         names.push_back(std::string(sh.name) + (sh.per_side ? (side == Side::left ? "Left" : "Right") : ""));
         named.push_back(std::move(d));
       }
   }
-  scratch = head.mesh;
+  // Every frame is posed once, on all cores, each thread into its own scratch
+  // mesh (pose() is a pure function of the state).
+  tbb::enumerable_thread_specific<Mesh> scratch_of_thread(rest_positions);
   const DisplacementSource source = [&](size_t f, std::span<Vec3> out) {
-    displacement(head, engine, lid_state_of(anim.frames[f]), verts, scratch, out);
+    displacement(head, engine, lid_state_of(anim.frames[f]), verts, scratch_of_thread.local(), out);
   };
+  MorphExportOptions options;
+  options.run = run_parallel_tasks;
+  options.features.reserve(anim.frames.size());
+  for (const FrameState& f : anim.frames) options.features.push_back(frame_features(f));
   const size_t named_count = names.size();
-  const MorphBasis basis = build_morph_basis(verts, std::move(names), std::move(named), anim.frames.size(), source);
-  const MorphFit fit = fit_morph_weights(basis, anim.frames.size(), source);
+  MorphExport fitted =
+      fit_morph_export(verts, std::move(names), std::move(named), anim.frames.size(), source, options);
   io::AnimationClip clip;
   clip.fps = anim.fps;
-  clip.basis = basis;
-  clip.weights = fit.weights;
+  clip.basis = std::move(fitted.basis);
+  clip.weights = std::move(fitted.fit.weights);
   for (const FrameState& f : anim.frames)
     clip.eye_rotations.push_back({eye_rotation(head.rig.eyes[0].eyeball, f.gaze.eye[0]),
                                   eye_rotation(head.rig.eyes[1].eyeball, f.gaze.eye[1])});
   if (Result<void> w = io::write_animated_glb(path, head, clip); !w) return w.error();
-  return GlbReport{basis.deltas.size(), named_count, fit.rms_mm, fit.max_mm};
+  GlbReport report;
+  report.targets = clip.basis.deltas.size();
+  report.named_targets = named_count;
+  report.rms_mm = fitted.fit.rms_mm;
+  report.max_mm = fitted.fit.max_mm;
+  report.sampled_frames = fitted.sampled_frames;
+  report.passes = fitted.passes;
+  report.posed_frames = fitted.posed_frames;
+  return report;
 }
 
 namespace {
@@ -154,23 +189,29 @@ Result<void> write_animation_frames(const std::string& directory, const Head& he
 
 Result<void> write_animation_state_csv(const std::string& path, const Head& head, const EyelidEngine& engine,
                                        const Animation& anim) {
-  Mesh posed = head.mesh;
-  std::vector<io::StateRow> rows;
-  rows.reserve(anim.frames.size());
+  // The rows are measured on all cores, each thread posing into its own
+  // positions-only mesh (the measurements read positions), each row in its slot.
+  Mesh rest_positions = head.mesh;
+  rest_positions.normals.clear();
+  tbb::enumerable_thread_specific<Mesh> posed_of_thread(rest_positions);
+  std::vector<io::StateRow> rows(anim.frames.size());
   const std::vector<uint32_t> none;  // clearance is not part of the state CSV
-  for (const FrameState& f : anim.frames) {
-    const LidState s = lid_state_of(f);
-    engine.pose(s, posed);
-    io::StateRow row;
-    row.t_s = f.t_s;
-    for (int e = 0; e < 2; ++e) {
-      const EyeMeasurement m = measure_eye(head.mesh, posed, head.rig.eyes[size_t(e)], f.gaze.eye[size_t(e)], none);
-      row.eyes[size_t(e)] = {f.gaze.eye[size_t(e)].yaw_deg, f.gaze.eye[size_t(e)].pitch_deg, f.blink[size_t(e)],
-                             m.upper_lid_mm, m.lower_lid_mm, m.aperture_mm};
+  constexpr size_t kChunk = 32;
+  run_parallel_tasks((rows.size() + kChunk - 1) / kChunk, [&](size_t t) {
+    Mesh& posed = posed_of_thread.local();
+    for (size_t i = t * kChunk; i < std::min(rows.size(), (t + 1) * kChunk); ++i) {
+      const FrameState& f = anim.frames[i];
+      engine.pose(lid_state_of(f), posed);
+      io::StateRow& row = rows[i];
+      row.t_s = f.t_s;
+      for (int e = 0; e < 2; ++e) {
+        const EyeMeasurement m = measure_eye(head.mesh, posed, head.rig.eyes[size_t(e)], f.gaze.eye[size_t(e)], none);
+        row.eyes[size_t(e)] = {f.gaze.eye[size_t(e)].yaw_deg, f.gaze.eye[size_t(e)].pitch_deg, f.blink[size_t(e)],
+                               m.upper_lid_mm, m.lower_lid_mm, m.aperture_mm};
+      }
+      row.events = behaviour_event_names(f.events);
     }
-    row.events = behaviour_event_names(f.events);
-    rows.push_back(std::move(row));
-  }
+  });
   return io::write_state_csv(path, rows);
 }
 
