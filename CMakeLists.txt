@@ -33,6 +33,12 @@ palpebra_warnings(palpebra)
 # never fuse a*b+c into one rounding (GCC in ISO mode already does not; Clang
 # and FMA-capable CPUs otherwise might).
 target_compile_options(palpebra PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-ffp-contract=off>)
+# The per-frame kernels' loops vectorise only when sqrt needs no errno check and
+# a guarded division or square root may be computed for every lane and then
+# selected (palpebra never reads errno nor traps on floating-point exceptions;
+# the results are the same IEEE operations, bit for bit).
+set_source_files_properties(src/lids/lid_pose_kernel.cpp PROPERTIES
+  COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-fno-math-errno;-fno-trapping-math>")
 set_target_properties(palpebra PROPERTIES EXPORT_NAME palpebra POSITION_INDEPENDENT_CODE ON)
 
 # --- file formats: OBJ, glTF, CSV, JSON (on top of the core)

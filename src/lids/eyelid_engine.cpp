@@ -151,11 +151,20 @@ Result<EngineData> EngineData::build(const Head& head, LidMethod method) {
       L.attached_root.push_back(root);
     }
     keep_only_moving(L);
+    build_lid_kernel(rest, method, L);
   }
   return d;
 }
 
 void EngineData::pose_eye(const Head& head, int e, const EyeDrive& drive, Mesh& out) const {
+  const EyeLids& L = eyes[e];
+  // Gaze stage, blink closure and globe contact, fused (lid_pose_kernel.cpp).
+  const double contact = method == LidMethod::palpebra ? 1.0 : drive.blink;
+  pose_lid_kernel(L, method, drive, contact, out);
+  move_attached(L, head.mesh, out);
+}
+
+void EngineData::pose_eye_reference(const Head& head, int e, const EyeDrive& drive, Mesh& out) const {
   const EyeLids& L = eyes[e];
   const Mesh& rest = head.mesh;
   switch (method) {
@@ -167,11 +176,15 @@ void EngineData::pose_eye(const Head& head, int e, const EyeDrive& drive, Mesh& 
   if (drive.blink > 0) apply_blink_closure(L, drive.blink, out);
   const double contact = method == LidMethod::palpebra ? 1.0 : drive.blink;
   if (contact > 0) keep_lid_on_globe(L, drive.gaze, contact, out);
-  // Attached parts (lashes, tear line) move with their root on the margin
-  // polyline. OUR CHOICE: translation only. Turning them with the lid's
-  // elevation change twists lash cards whose vertices root at different points
-  // of the margin (measured on the ICT-FaceKit lashes: about 7x more folded
-  // lash triangles at half blink).
+  move_attached(L, rest, out);
+}
+
+// Attached parts (lashes, tear line) move with their root on the margin
+// polyline. OUR CHOICE: translation only. Turning them with the lid's
+// elevation change twists lash cards whose vertices root at different points
+// of the margin (measured on the ICT-FaceKit lashes: about 7x more folded
+// lash triangles at half blink).
+void move_attached(const EyeLids& L, const Mesh& rest, Mesh& out) {
   for (size_t j = 0; j < L.attached.size(); ++j) {
     const uint32_t v = L.attached[j][0];
     const MarginLerp& r = L.attached_root[j];
@@ -241,21 +254,35 @@ std::array<double, 2> EyelidEngine::contractions(Side eye, double pitch_deg) con
   return {contraction_at(t.upper, pitch_deg), contraction_at(t.lower, pitch_deg)};  // thesis eq. 3.10
 }
 
+namespace {
+// One eye's drive for a state: its angles, line of sight, the contractions its
+// lids' tables give (thesis eq. 3.10) and its blink.
+detail::EyeDrive eye_drive(const Head& head, const std::array<EyeCalibration, 2>& tables, const LidState& state,
+                           int e) {
+  detail::EyeDrive drive;
+  drive.angles = state.gaze.eye[e];
+  drive.gaze = eye_gaze_direction(head.rig.eyes[e].eyeball, drive.angles);
+  // Each lid's table is read at the angle that lid follows (its lid saccade
+  // may lag the eye), thesis eq. 3.10.
+  const EyeCalibration& t = tables[size_t(e)];
+  drive.k_upper = contraction_at(t.upper, state.lid_pitch(Side(e), 0));
+  drive.k_lower = contraction_at(t.lower, state.lid_pitch(Side(e), 1));
+  drive.blink = std::clamp(state.blink[e], 0.0, 1.0);
+  return drive;
+}
+}  // namespace
+
 void EyelidEngine::pose(const LidState& state, Mesh& out) const {
   const Head& head = *head_;
   pose_eyeballs(head.mesh, data_->eyeballs, state.gaze, out);
-  for (int e = 0; e < 2; ++e) {
-    detail::EyeDrive drive;
-    drive.angles = state.gaze.eye[e];
-    drive.gaze = eye_gaze_direction(head.rig.eyes[e].eyeball, drive.angles);
-    // Each lid's table is read at the angle that lid follows (its lid saccade
-    // may lag the eye), thesis eq. 3.10.
-    const EyeCalibration& t = tables()[size_t(e)];
-    drive.k_upper = contraction_at(t.upper, state.lid_pitch(Side(e), 0));
-    drive.k_lower = contraction_at(t.lower, state.lid_pitch(Side(e), 1));
-    drive.blink = std::clamp(state.blink[e], 0.0, 1.0);
-    data_->pose_eye(head, e, drive, out);
-  }
+  for (int e = 0; e < 2; ++e) data_->pose_eye(head, e, eye_drive(head, tables(), state, e), out);
+  if (data_->update_normals && out.normals.size() == out.positions.size()) update_normals(out, data_->normals);
+}
+
+void EyelidEngine::pose_reference(const LidState& state, Mesh& out) const {
+  const Head& head = *head_;
+  pose_eyeballs(head.mesh, data_->eyeballs, state.gaze, out);
+  for (int e = 0; e < 2; ++e) data_->pose_eye_reference(head, e, eye_drive(head, tables(), state, e), out);
   if (data_->update_normals && out.normals.size() == out.positions.size()) update_normals(out, data_->normals);
 }
 

@@ -5,6 +5,9 @@
 //   palpebra_lids.cpp       lids sliding on the globe (ours)
 //   blink_closure.cpp       blink closure, all methods
 //   lid_globe_contact.cpp   keeping the lid skin off the globe
+//   lid_pose_kernel.cpp     what pose() runs: the stages above, fused into one
+//                           struct-of-arrays pass per eye (the per-stage
+//                           functions are its scalar reference)
 #pragma once
 
 #include <algorithm>
@@ -37,6 +40,30 @@ constexpr double kLowerLidNasalMm = 1.2;
 // (Blender Rigify face.skin_eye: 0.2 horizontally).
 constexpr double kHorizontalFollow = 0.2;
 
+
+// One eye's lid vertices as struct-of-arrays for the fused pass
+// (lid_pose_kernel.cpp); entry i is region vertex i of EyeLids. Built at
+// create() from the per-stage data below, after the non-moving vertices are
+// dropped.
+struct LidKernelData {
+  std::vector<uint32_t> vertex;  // mesh vertex
+  std::vector<float> lx, ly, lz;  // rest position, eye frame
+  // Gaze stage. palpebra: share = upper_share, lift and turn weights.
+  std::vector<float> share, lift, turn;
+  // Muscle methods: unit_upper and unit_lower in the eye frame.
+  std::vector<float> ux, uy, uz, vx, vy, vz;
+  // Closure: weight, the margin slots at the vertex's canthal coordinate, and
+  // the nasal shift's constant medial_sign · reach · taper · kLowerLidNasalMm.
+  std::vector<float> closure, nasal;
+  std::vector<int32_t> ua, ub, la, lb;
+  std::vector<float> ut, lt;
+  // Contact: weight and the clearance to keep.
+  std::vector<float> contact, keep;
+  // Per margin slot (EyeLids::margin_vertices): its entry here, or -1 for a
+  // margin vertex no stage moves, and then its rest position (eye frame).
+  std::vector<int32_t> margin_entry;
+  std::vector<Vec3> margin_rest_local;
+};
 
 struct EyeLids {
   Eyeball eyeball;
@@ -73,6 +100,7 @@ struct EyeLids {
   EyeMuscle upper_eye_muscle, lower_eye_muscle;
   SphincterMuscle orbicularis;
   float contraction_min = -1e9f, contraction_max = 1e9f;
+  LidKernelData kernel;
 };
 
 
@@ -96,8 +124,12 @@ struct EngineData {
 
   // Builds everything but the tables.
   static Result<EngineData> build(const Head& head, LidMethod method);
-  // Poses one eye's lids (not its globe) for an explicit drive.
+  // Poses one eye's lids (not its globe) for an explicit drive: the fused pass
+  // (pose_lid_kernel), then the attached parts.
   void pose_eye(const Head& head, int eye, const EyeDrive& drive, Mesh& out) const;
+  // The same through the per-stage scalar functions (the reference the fused
+  // pass is tested against).
+  void pose_eye_reference(const Head& head, int eye, const EyeDrive& drive, Mesh& out) const;
   // The contraction range and unit of this method's muscles.
   static void contraction_range(LidMethod method, double& k_min, double& k_max, std::string& unit);
   static void attach(EyelidEngine& engine, std::shared_ptr<const EngineData> data) { engine.data_ = std::move(data); }
@@ -124,5 +156,14 @@ void apply_blink_closure(const EyeLids& lids, double blink, Mesh& out);
 // its rest clearance over the current globe (cornea turned to `gaze`), scaled by
 // `strength` in [0, 1].
 void keep_lid_on_globe(const EyeLids& lids, const Vec3& gaze, double strength, Mesh& out);
+
+// The fused pass (lid_pose_kernel.cpp): the method's gaze stage, blink closure
+// and globe contact (with `contact` strength) of every region vertex in one
+// struct-of-arrays sweep, written to out.positions. The same equations as the
+// per-stage functions above.
+void build_lid_kernel(const Mesh& rest, LidMethod method, EyeLids& lids);
+void pose_lid_kernel(const EyeLids& lids, LidMethod method, const EyeDrive& drive, double contact, Mesh& out);
+// Moves each attached vertex (lashes) with its root on the margin (translation).
+void move_attached(const EyeLids& lids, const Mesh& rest, Mesh& out);
 
 }  // namespace palpebra::detail

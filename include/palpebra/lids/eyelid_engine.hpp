@@ -55,6 +55,10 @@ class EyelidEngine {
   // valid (validate_lid_state); pose() allocates nothing and is a pure function
   // of `state`.
   void pose(const LidState& state, Mesh& out) const;
+  // The same pose through the unfused, scalar form of the same stages (one
+  // pass over the lid region per stage, libm trigonometry): slower, kept as
+  // the reference pose() is tested against (they agree within 1e-4 mm).
+  void pose_reference(const LidState& state, Mesh& out) const;
 
   // Every vertex pose() may write, sorted.
   const std::vector<uint32_t>& touched_vertices() const { return touched_; }

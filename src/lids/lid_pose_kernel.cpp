@@ -1,0 +1,254 @@
+// The fused lid pass pose() runs per eye: the method's gaze stage, blink
+// closure and globe contact of every lid-region vertex in one sweep over
+// struct-of-arrays data, instead of one pass per stage through the mesh.
+//
+// The equations are the per-stage functions' (palpebra_lids.cpp,
+// blink_closure.cpp, lid_globe_contact.cpp; those stay as the scalar reference
+// EyelidEngine::pose_reference, and tests/lids/lid_kernel_test.cpp checks the
+// two agree within 1e-4 mm). What differs is only the arrangement:
+//   - the vertices go through in chunks of kChunk; each stage is one loop over
+//     the chunk's coordinates in the eye frame (stack arrays, in L1), so the
+//     loops vectorise (no calls: sine and cosine are poly_sincos.hpp's
+//     polynomial, not libm's);
+//   - the margins the closure reads are computed first, from the gaze stage
+//     applied to the margin vertices alone, so the pass needs no second sweep;
+//   - the mesh is written once per vertex, at the end.
+// Vertices a stage leaves alone get exact identities (a zero angle gives
+// sin 0 = 0, cos 0 = 1 exactly, a zero weight adds exactly 0), so no stage
+// needs a per-vertex branch.
+#include <algorithm>
+#include <cmath>
+
+#include "lid_engine_data.hpp"
+#include "palpebra/geometry/poly_sincos.hpp"
+
+namespace palpebra::detail {
+
+namespace {
+
+constexpr size_t kChunk = 256;
+constexpr float kContactMm = 1e-3f;  // as lid_globe_contact.cpp
+
+template <class T>
+std::vector<float> per_entry(size_t n, T f) {
+  std::vector<float> v(n);
+  for (size_t i = 0; i < n; ++i) v[i] = float(f(i));
+  return v;
+}
+
+// The gaze-stage drive in the kernel's units (radians; the muscle methods' k).
+struct GazeDrive {
+  float yaw = 0, ku = 0, kl = 0;
+};
+
+GazeDrive gaze_drive(LidMethod method, const EyeDrive& d) {
+  if (method == LidMethod::palpebra)
+    return {float(deg_to_rad(kHorizontalFollow * d.angles.yaw_deg)), float(deg_to_rad(d.k_upper)),
+            float(deg_to_rad(d.k_lower))};
+  if (method == LidMethod::eyeball_only) return {};
+  return {0, float(d.k_upper), float(d.k_lower)};
+}
+
+// Gaze stage of entries [b, e) into x, y, z (eye frame), the equations of
+// deform_palpebra / deform_muscles / deform_static.
+[[gnu::always_inline]] inline void gaze_stage(const LidKernelData& K, LidMethod method, const GazeDrive& g, size_t b, size_t e, float* __restrict x,
+                float* __restrict y, float* __restrict z) {
+  const float *lx = K.lx.data() + b, *ly = K.ly.data() + b, *lz = K.lz.data() + b;
+  const size_t n = e - b;
+  if (method == LidMethod::palpebra) {
+    const float *share = K.share.data() + b, *lift = K.lift.data() + b, *turn = K.turn.data() + b;
+    for (size_t i = 0; i < n; ++i) {
+      // Lift: rotation about −x (front moves up for positive angles).
+      const float a = (share[i] * g.ku + (1 - share[i]) * g.kl) * lift[i];
+      float sa, ca;
+      sincos_poly(a, sa, ca);
+      const float yy = ly[i] * ca + lz[i] * sa;
+      const float zz = -ly[i] * sa + lz[i] * ca;
+      // Turn: rotation about +y (front moves toward +x for positive yaw).
+      float sb, cb;
+      sincos_poly(g.yaw * turn[i], sb, cb);
+      x[i] = lx[i] * cb + zz * sb;
+      y[i] = yy;
+      z[i] = -lx[i] * sb + zz * cb;
+    }
+  } else if (method == LidMethod::eyeball_only) {
+    for (size_t i = 0; i < n; ++i) x[i] = lx[i], y[i] = ly[i], z[i] = lz[i];
+  } else {
+    // rest + k_upper · unit_upper + k_lower · unit_lower (thesis eqs. 3.1, 3.5)
+    const float *ux = K.ux.data() + b, *uy = K.uy.data() + b, *uz = K.uz.data() + b;
+    const float *vx = K.vx.data() + b, *vy = K.vy.data() + b, *vz = K.vz.data() + b;
+    for (size_t i = 0; i < n; ++i) {
+      x[i] = lx[i] + g.ku * ux[i] + g.kl * vx[i];
+      y[i] = ly[i] + g.ku * uy[i] + g.kl * vy[i];
+      z[i] = lz[i] + g.ku * uz[i] + g.kl * vz[i];
+    }
+  }
+}
+
+// The margins in cylindrical coordinates about the eye's horizontal axis, as
+// the gaze stage leaves them (apply_blink_closure's mx, mr, mphi).
+struct Margins {
+  std::array<float, EyeLids::kMaxMarginVertices> x, r, phi;
+};
+
+void margins_after_gaze(const LidKernelData& K, LidMethod method, const GazeDrive& g, Margins& m) {
+  for (size_t j = 0; j < K.margin_entry.size(); ++j) {
+    float x, y, z;
+    if (const int32_t i = K.margin_entry[j]; i >= 0) {
+      gaze_stage(K, method, g, size_t(i), size_t(i) + 1, &x, &y, &z);
+    } else {
+      const Vec3& l = K.margin_rest_local[j];
+      x = l.x(), y = l.y(), z = l.z();
+    }
+    m.x[j] = x;
+    m.r[j] = std::sqrt(y * y + z * z);
+    m.phi[j] = std::atan2(y, z);
+  }
+}
+
+// Blink closure of entries [b, e) (apply_blink_closure's equations): the lid
+// turns by b·w·Δφ about the eye's horizontal axis, moves b·w·Δρ off it and
+// b·w·Δx along it, then the nasal shift turns it about the vertical axis.
+[[gnu::always_inline]] inline void closure_stage(const LidKernelData& K, const Margins& m, float blink, size_t b, size_t e, float* __restrict x,
+                   float* __restrict y, float* __restrict z) {
+  const size_t n = e - b;
+  const float lam = float(kLowerLidClosureShare);
+  alignas(64) float dphi[kChunk], dx[kChunk], dr[kChunk], bw[kChunk];
+  {
+    // The margin targets (gathers from the small margin arrays).
+    const float *share = K.share.data() + b, *w = K.closure.data() + b;
+    const int32_t *ua = K.ua.data() + b, *ub = K.ub.data() + b, *la = K.la.data() + b, *lb = K.lb.data() + b;
+    const float *ut = K.ut.data() + b, *lt = K.lt.data() + b;
+    for (size_t i = 0; i < n; ++i) {
+      auto at = [&](const std::array<float, EyeLids::kMaxMarginVertices>& a, int32_t s0, int32_t s1, float t) {
+        return (1 - t) * a[size_t(s0)] + t * a[size_t(s1)];
+      };
+      const float f = lam - share[i];
+      const float gap = std::max(0.f, at(m.phi, ua[i], ub[i], ut[i]) - at(m.phi, la[i], lb[i], lt[i]));
+      bw[i] = blink * std::max(w[i], 0.f);  // the reference skips w <= 0
+      dphi[i] = bw[i] * (f * gap);
+      dx[i] = bw[i] * (f * (at(m.x, ua[i], ub[i], ut[i]) - at(m.x, la[i], lb[i], lt[i])));
+      dr[i] = bw[i] * (f * (at(m.r, ua[i], ub[i], ut[i]) - at(m.r, la[i], lb[i], lt[i])));
+    }
+  }
+  const float* nasal = K.nasal.data() + b;
+  for (size_t i = 0; i < n; ++i) {
+    const float rho = std::sqrt(y[i] * y[i] + z[i] * z[i]);
+    float sa, ca;
+    sincos_poly(dphi[i], sa, ca);
+    const float scale = rho > 1e-6f ? (rho + dr[i]) / rho : 1.f;
+    const float xx = x[i] + dx[i];
+    const float yy = scale * (y[i] * ca + z[i] * sa);
+    const float zz = scale * (-y[i] * sa + z[i] * ca);
+    // Nasal shift (0 where the vertex takes none: an exact identity).
+    const float rxz = std::max(1.f, std::sqrt(xx * xx + zz * zz));
+    float sb, cb;
+    sincos_poly(bw[i] * nasal[i] / rxz, sb, cb);
+    x[i] = xx * cb + zz * sb;
+    y[i] = yy;
+    z[i] = -xx * sb + zz * cb;
+  }
+}
+
+// Eye frame -> head frame, in place (EyeFrame::to_world).
+[[gnu::always_inline]] inline void to_head_frame(const EyeFrame& F, size_t n, float* __restrict x, float* __restrict y, float* __restrict z) {
+  for (size_t i = 0; i < n; ++i) {
+    const float lx = x[i], ly = y[i], lz = z[i];
+    x[i] = F.centre.x() + lx * F.x.x() + ly * F.y.x() + lz * F.z.x();
+    y[i] = F.centre.y() + lx * F.x.y() + ly * F.y.y() + lz * F.z.y();
+    z[i] = F.centre.z() + lx * F.x.z() + ly * F.y.z() + lz * F.z.z();
+  }
+}
+
+// Globe contact of entries [b, e), head frame (keep_lid_on_globe's equations,
+// through the same EyeballSurface).
+[[gnu::always_inline]] inline void contact_stage(const LidKernelData& K, const Eyeball& eye, const EyeballSurface& surface, float strength,
+                   size_t b, size_t e, float* __restrict x, float* __restrict y, float* __restrict z) {
+  const float *cw = K.contact.data() + b, *keep = K.keep.data() + b;
+  const size_t n = e - b;
+  const float cx = eye.centre.x(), cy = eye.centre.y(), cz = eye.centre.z();
+  for (size_t i = 0; i < n; ++i) {
+    const float w = strength * cw[i];
+    const float qx = x[i] - cx, qy = y[i] - cy, qz = z[i] - cz;
+    const float r = std::sqrt(qx * qx + qy * qy + qz * qz);
+    const float inv = r > 1e-6f ? 1 / r : 0.f;
+    const Vec3 dir(qx * inv, qy * inv, qz * inv);
+    const float target = surface.radius_along(dir) + keep[i];
+    const bool push = w > 0 && r > 1e-6f && r < target;
+    const float nr = r + w * (target - r);
+    x[i] = push ? cx + nr * dir.x() : x[i];
+    y[i] = push ? cy + nr * dir.y() : y[i];
+    z[i] = push ? cz + nr * dir.z() : z[i];
+  }
+}
+
+}  // namespace
+
+void build_lid_kernel(const Mesh& rest, LidMethod method, EyeLids& L) {
+  const LidRegions& R = L.regions;
+  LidKernelData& K = L.kernel;
+  const size_t n = R.vertices.size();
+  K = {};
+  K.vertex = R.vertices;
+  K.lx = per_entry(n, [&](size_t i) { return L.rest_local[i].x(); });
+  K.ly = per_entry(n, [&](size_t i) { return L.rest_local[i].y(); });
+  K.lz = per_entry(n, [&](size_t i) { return L.rest_local[i].z(); });
+  K.share = R.upper_share;
+  if (method == LidMethod::palpebra) {
+    K.lift = L.lift_weight;
+    K.turn = L.turn_weight;
+  } else if (method != LidMethod::eyeball_only) {
+    auto local = [&](const std::vector<Vec3>& u, int c) {
+      // A displacement: the frame's axes only, no centre.
+      return per_entry(n, [&](size_t i) {
+        const Vec3 axis = c == 0 ? R.frame.x : c == 1 ? R.frame.y : R.frame.z;
+        return u[i].dot(axis);
+      });
+    };
+    K.ux = local(L.unit_upper, 0), K.uy = local(L.unit_upper, 1), K.uz = local(L.unit_upper, 2);
+    K.vx = local(L.unit_lower, 0), K.vy = local(L.unit_lower, 1), K.vz = local(L.unit_lower, 2);
+  }
+  K.closure = L.closure_weight;
+  K.nasal = per_entry(n, [&](size_t i) {
+    return L.nasal_reach[i] > 0 ? R.medial_sign * L.nasal_reach[i] * L.nasal_taper[i] * float(kLowerLidNasalMm) : 0.f;
+  });
+  K.ua.resize(n), K.ub.resize(n), K.la.resize(n), K.lb.resize(n), K.ut.resize(n), K.lt.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    K.ua[i] = L.upper_slot[i].a, K.ub[i] = L.upper_slot[i].b, K.ut[i] = L.upper_slot[i].t;
+    K.la[i] = L.lower_slot[i].a, K.lb[i] = L.lower_slot[i].b, K.lt[i] = L.lower_slot[i].t;
+  }
+  K.contact = L.contact_weight;
+  K.keep = per_entry(n, [&](size_t i) {
+    const float c0 = R.rest_clearance_mm[i];
+    return c0 > -kContactMm ? std::max(c0, kContactMm) : c0;
+  });
+  for (uint32_t v : L.margin_vertices) {
+    const auto it = std::lower_bound(R.vertices.begin(), R.vertices.end(), v);
+    const bool in_region = it != R.vertices.end() && *it == v;
+    K.margin_entry.push_back(in_region ? int32_t(it - R.vertices.begin()) : -1);
+    K.margin_rest_local.push_back(R.frame.to_local(rest.positions[v]));
+  }
+}
+
+void pose_lid_kernel(const EyeLids& L, LidMethod method, const EyeDrive& drive, double contact, Mesh& out) {
+  const LidKernelData& K = L.kernel;
+  const size_t n = K.vertex.size();
+  const GazeDrive g = gaze_drive(method, drive);
+  const float blink = float(drive.blink);
+  Margins m;
+  if (blink > 0) margins_after_gaze(K, method, g, m);
+  const EyeballSurface surface = eyeball_surface(L.eyeball, drive.gaze);  // per-eye constants, once per frame
+  Vec3* __restrict pos = out.positions.data();
+  alignas(64) float x[kChunk], y[kChunk], z[kChunk];
+  for (size_t b = 0; b < n; b += kChunk) {
+    const size_t e = std::min(n, b + kChunk);
+    gaze_stage(K, method, g, b, e, x, y, z);
+    if (blink > 0) closure_stage(K, m, blink, b, e, x, y, z);
+    to_head_frame(L.regions.frame, e - b, x, y, z);
+    if (contact > 0) contact_stage(K, L.eyeball, surface, float(contact), b, e, x, y, z);
+    const uint32_t* v = K.vertex.data() + b;
+    for (size_t i = 0; i < e - b; ++i) pos[v[i]] = Vec3(x[i], y[i], z[i]);
+  }
+}
+
+}  // namespace palpebra::detail

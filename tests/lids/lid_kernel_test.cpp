@@ -1,0 +1,87 @@
+// pose() runs the lid stages fused into one struct-of-arrays pass per eye
+// (lid_pose_kernel.cpp) with polynomial trigonometry; pose_reference() runs the
+// same equations stage by stage in scalar code with libm (the gaze stage,
+// blink closure, globe contact and attached lashes, then the normals). Contract:
+// the two agree within 1e-4 mm (positions) for every method over a grid of
+// gaze, blink and lid-saccade states on the built-in head, and their unit
+// normals within 1e-3 (0.06°: a normal is a difference quotient of positions,
+// so it amplifies their rounding differences by the inverse edge length).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "lid_test_util.hpp"
+
+using namespace palpebra;
+using namespace palpebra::test;
+
+namespace {
+
+struct Diff {
+  double position = 0, normal = 0, moved = 0;
+};
+
+Diff compare(const EyelidEngine& e, const LidState& s) {
+  const Mesh& rest = test_head().mesh;
+  Mesh fast = rest, ref = rest;
+  e.pose(s, fast);
+  e.pose_reference(s, ref);
+  Diff d;
+  for (size_t v = 0; v < rest.positions.size(); ++v) {
+    d.position = std::max(d.position, double((fast.positions[v] - ref.positions[v]).cwiseAbs().maxCoeff()));
+    d.normal = std::max(d.normal, double((fast.normals[v] - ref.normals[v]).cwiseAbs().maxCoeff()));
+    d.moved = std::max(d.moved, double((ref.positions[v] - rest.positions[v]).norm()));
+  }
+  return d;
+}
+
+std::vector<LidState> grid() {
+  std::vector<LidState> states;
+  for (double yaw : {-40.0, -20.0, 0.0, 15.0, 35.0})
+    for (double pitch : {-35.0, -15.0, 0.0, 10.0, 30.0})
+      for (double blink : {0.0, 0.3, 0.7, 1.0}) states.push_back(state_of(yaw, pitch, blink));
+  // The eyes apart (vergence), one eye blinking, and the lids lagging the eye
+  // in a saccade (lid pitch differs from the eye's).
+  LidState s = state_of(0, 0, 0);
+  s.gaze.eye[0] = {12, -8};
+  s.gaze.eye[1] = {-12, 20};
+  s.blink = {0.9, 0.1};
+  states.push_back(s);
+  s.lid_pitch_deg = std::array<std::array<double, 2>, 2>{{{25, 10}, {-30, -5}}};
+  states.push_back(s);
+  return states;
+}
+
+}  // namespace
+
+TEST(LidKernel, FusedPassMatchesScalarReferenceWithin1e4mmForEveryMethod) {
+  for (LidMethod m : kAllMethods) {
+    const EyelidEngine& e = engine_for(m);
+    Diff worst;
+    for (const LidState& s : grid()) {
+      const Diff d = compare(e, s);
+      worst.position = std::max(worst.position, d.position);
+      worst.normal = std::max(worst.normal, d.normal);
+      worst.moved = std::max(worst.moved, d.moved);
+    }
+    EXPECT_LT(worst.position, 1e-4) << lid_method_name(m);
+    std::printf("%s: worst position difference %.2g mm, normal %.2g\n", lid_method_name(m), worst.position,
+                worst.normal);
+    EXPECT_LT(worst.normal, 1e-3) << lid_method_name(m);
+    // Not vacuous: the grid moves the lids by millimetres.
+    EXPECT_GT(worst.moved, 2.0) << lid_method_name(m);
+  }
+}
+
+TEST(LidKernel, PoseIsDeterministicAndPureOfThePreviousFrame) {
+  // The same state gives the same bits whatever was posed into the mesh before.
+  const EyelidEngine& e = engine_for(LidMethod::palpebra);
+  const LidState a = state_of(20, -25, 0.6), b = state_of(-30, 30, 0.1);
+  Mesh m1 = test_head().mesh, m2 = test_head().mesh;
+  e.pose(a, m1);
+  e.pose(b, m2);
+  e.pose(a, m2);
+  EXPECT_EQ(m1.positions, m2.positions);
+  EXPECT_EQ(m1.normals, m2.normals);
+}
