@@ -22,6 +22,12 @@
 #include "lid_engine_data.hpp"
 #include "palpebra/geometry/poly_sincos.hpp"
 
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__) && !defined(PALPEBRA_NO_KERNEL_CLONES)
+#define PALPEBRA_KERNEL_CLONES [[gnu::target_clones("avx2", "default")]]
+#else
+#define PALPEBRA_KERNEL_CLONES
+#endif
+
 namespace palpebra::detail {
 
 namespace {
@@ -230,6 +236,10 @@ void build_lid_kernel(const Mesh& rest, LidMethod method, EyeLids& L) {
   }
 }
 
+// Built twice on x86-64 (baseline SSE2 and AVX2, chosen at load time by the
+// CPU): the same IEEE operations per vertex (no FMA: -ffp-contract=off), so
+// both give the same bits; only the vector width differs.
+PALPEBRA_KERNEL_CLONES
 void pose_lid_kernel(const EyeLids& L, LidMethod method, const EyeDrive& drive, double contact, Mesh& out) {
   const LidKernelData& K = L.kernel;
   const size_t n = K.vertex.size();
