@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace palpebra {
@@ -136,6 +137,42 @@ NormalUpdate make_normal_update(const Mesh& mesh, std::span<const uint32_t> movi
       u.corner_mask.push_back(mask);
     }
   }
+  // Blocks: each refreshed vertex's entry, its block, and per block the
+  // triangles touching it in the order of `triangles` (so every normal is
+  // summed in the same order as without blocks: the same bits).
+  constexpr uint32_t none = std::numeric_limits<uint32_t>::max();
+  std::vector<uint32_t> entry(mesh.positions.size(), none);
+  for (uint32_t i = 0; i < u.vertices.size(); ++i) entry[u.vertices[i]] = i;
+  const uint32_t nb = uint32_t((u.vertices.size() + NormalUpdate::kBlock - 1) / NormalUpdate::kBlock);
+  std::vector<std::vector<uint32_t>> block_tris(nb);
+  for (uint32_t i = 0; i < u.triangles.size(); ++i) {
+    const Triangle& t = mesh.triangles[u.triangles[i]];
+    uint32_t last = none;
+    for (int c = 0; c < 3; ++c) {
+      if (!(u.corner_mask[i] & (1 << c))) continue;
+      const uint32_t b = entry[t[c]] / NormalUpdate::kBlock;
+      if (b != last && (block_tris[b].empty() || block_tris[b].back() != i)) block_tris[b].push_back(i);
+      last = b;
+    }
+  }
+  for (uint32_t b = 0; b < nb; ++b) {
+    NormalUpdate::Block blk;
+    blk.first_vertex = b * NormalUpdate::kBlock;
+    blk.vertex_count = std::min<uint32_t>(NormalUpdate::kBlock, uint32_t(u.vertices.size()) - blk.first_vertex);
+    blk.first_triangle = uint32_t(u.block_corners.size());
+    blk.triangle_count = uint32_t(block_tris[b].size());
+    for (uint32_t i : block_tris[b]) {
+      const Triangle& t = mesh.triangles[u.triangles[i]];
+      std::array<uint16_t, 3> slot;
+      for (int c = 0; c < 3; ++c) {
+        const uint32_t e = (u.corner_mask[i] & (1 << c)) ? entry[t[c]] : none;
+        slot[c] = e != none && e / NormalUpdate::kBlock == b ? uint16_t(e - blk.first_vertex) : uint16_t(NormalUpdate::kBlock);
+      }
+      u.block_corners.push_back(t);
+      u.block_slots.push_back(slot);
+    }
+    u.blocks.push_back(blk);
+  }
   return u;
 }
 
@@ -149,6 +186,31 @@ void update_normals(Mesh& mesh, const NormalUpdate& u) {
   // arithmetic, in the same order, as compute_normals).
   Vec3* __restrict normals = mesh.normals.data();
   const Vec3* __restrict p = mesh.positions.data();
+  if (!u.blocks.empty()) {
+    // Per block: sum into a local buffer (slot kBlock takes the corners of
+    // other blocks and is thrown away), then normalise and write out.
+    std::array<Vec3, NormalUpdate::kBlock + 1> sum;
+    sum[NormalUpdate::kBlock] = Vec3::Zero();
+    const uint32_t* vertices = u.vertices.data();
+    for (const NormalUpdate::Block& blk : u.blocks) {
+      for (uint32_t i = 0; i < blk.vertex_count; ++i) sum[i] = Vec3::Zero();
+      const Triangle* corners = u.block_corners.data() + blk.first_triangle;
+      const std::array<uint16_t, 3>* slots = u.block_slots.data() + blk.first_triangle;
+      for (uint32_t i = 0; i < blk.triangle_count; ++i) {
+        const Triangle& t = corners[i];
+        const Vec3& a = p[t[0]];
+        const Vec3 n = (p[t[1]] - a).cross(p[t[2]] - a);  // |n| = 2·area
+        sum[slots[i][0]] += n;
+        sum[slots[i][1]] += n;
+        sum[slots[i][2]] += n;
+      }
+      for (uint32_t i = 0; i < blk.vertex_count; ++i) {
+        const float len = sum[i].norm();
+        normals[vertices[blk.first_vertex + i]] = len > 0 ? Vec3(sum[i] / len) : Vec3(Vec3::UnitZ());
+      }
+    }
+    return;
+  }
   const Triangle* tris = mesh.triangles.data();
   for (uint32_t v : u.vertices) normals[v] = Vec3::Zero();
   // Only the refreshed vertices accumulate; the others keep their normals.

@@ -78,6 +78,19 @@ struct NormalUpdate {
   std::vector<uint32_t> vertices;   // the vertices whose normals are refreshed
   std::vector<uint32_t> triangles;  // every triangle touching one of them
   std::vector<uint8_t> corner_mask; // per entry of triangles: bit i set if corner i is refreshed
+  // The same work cut into blocks of at most kBlock consecutive entries of
+  // `vertices`, each with the triangles touching it (a triangle on a block
+  // boundary is in both), so update_normals sums each block in a small local
+  // buffer instead of through the whole mesh. Filled by make_normal_update;
+  // when empty, update_normals uses the three lists above.
+  static constexpr uint32_t kBlock = 1024;
+  struct Block {
+    uint32_t first_vertex = 0, vertex_count = 0;      // entries of `vertices`
+    uint32_t first_triangle = 0, triangle_count = 0;  // entries of block_corners / block_slots
+  };
+  std::vector<Block> blocks;
+  std::vector<Triangle> block_corners;              // a block triangle's corners (mesh vertices)
+  std::vector<std::array<uint16_t, 3>> block_slots; // each corner's entry within its block, kBlock if not in it
 };
 // Builds the update for the vertices that move and their one-ring (whose normals
 // also change when a neighbour moves).
