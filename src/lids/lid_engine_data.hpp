@@ -42,10 +42,14 @@ constexpr double kHorizontalFollow = 0.2;
 
 
 // One eye's lid vertices as struct-of-arrays for the fused pass
-// (lid_pose_kernel.cpp); entry i is region vertex i of EyeLids. Built at
-// create() from the per-stage data below, after the non-moving vertices are
-// dropped.
+// (lid_pose_kernel.cpp), one entry per region vertex of EyeLids (in the
+// order below, not the region's). Built at create() from the per-stage data
+// below, after the non-moving vertices are dropped.
 struct LidKernelData {
+  // Entries are ordered so that the closure stage's vertices (closure weight
+  // > 0) are [closure_begin, closure_end) and the contact stage's (contact
+  // weight > 0) are [0, contact_end).
+  size_t closure_begin = 0, closure_end = 0, contact_end = 0;
   std::vector<uint32_t> vertex;  // mesh vertex
   std::vector<float> lx, ly, lz;  // rest position, eye frame
   // Gaze stage. palpebra: share = upper_share, lift and turn weights.

@@ -195,43 +195,61 @@ void build_lid_kernel(const Mesh& rest, LidMethod method, EyeLids& L) {
   LidKernelData& K = L.kernel;
   const size_t n = R.vertices.size();
   K = {};
-  K.vertex = R.vertices;
-  K.lx = per_entry(n, [&](size_t i) { return L.rest_local[i].x(); });
-  K.ly = per_entry(n, [&](size_t i) { return L.rest_local[i].y(); });
-  K.lz = per_entry(n, [&](size_t i) { return L.rest_local[i].z(); });
-  K.share = R.upper_share;
+  // Entry order: globe contact only, contact and closure, closure only,
+  // neither; so each of the two stages runs over one contiguous range and
+  // skips the vertices it leaves alone (the vertices are independent: the
+  // order changes no result).
+  auto group = [&](size_t i) {
+    const bool contact = L.contact_weight[i] > 0, closure = L.closure_weight[i] > 0;
+    return contact ? (closure ? 1 : 0) : (closure ? 2 : 3);
+  };
+  std::vector<uint32_t> order(n);
+  for (size_t i = 0; i < n; ++i) order[i] = uint32_t(i);
+  std::stable_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) { return group(a) < group(b); });
+  std::array<size_t, 4> count{};
+  for (size_t i = 0; i < n; ++i) ++count[size_t(group(i))];
+  K.closure_begin = count[0];
+  K.closure_end = count[0] + count[1] + count[2];
+  K.contact_end = count[0] + count[1];
+  auto per = [&](auto f) { return per_entry(n, [&](size_t i) { return f(size_t(order[i])); }); };
+  K.vertex.resize(n);
+  for (size_t i = 0; i < n; ++i) K.vertex[i] = R.vertices[order[i]];
+  K.lx = per([&](size_t i) { return L.rest_local[i].x(); });
+  K.ly = per([&](size_t i) { return L.rest_local[i].y(); });
+  K.lz = per([&](size_t i) { return L.rest_local[i].z(); });
+  K.share = per([&](size_t i) { return R.upper_share[i]; });
   if (method == LidMethod::palpebra) {
-    K.lift = L.lift_weight;
-    K.turn = L.turn_weight;
+    K.lift = per([&](size_t i) { return L.lift_weight[i]; });
+    K.turn = per([&](size_t i) { return L.turn_weight[i]; });
   } else if (method != LidMethod::eyeball_only) {
-    auto local = [&](const std::vector<Vec3>& u, int c) {
+    auto local = [&](const std::vector<Vec3>& u, const Vec3& axis) {
       // A displacement: the frame's axes only, no centre.
-      return per_entry(n, [&](size_t i) {
-        const Vec3 axis = c == 0 ? R.frame.x : c == 1 ? R.frame.y : R.frame.z;
-        return u[i].dot(axis);
-      });
+      return per([&](size_t i) { return u[i].dot(axis); });
     };
-    K.ux = local(L.unit_upper, 0), K.uy = local(L.unit_upper, 1), K.uz = local(L.unit_upper, 2);
-    K.vx = local(L.unit_lower, 0), K.vy = local(L.unit_lower, 1), K.vz = local(L.unit_lower, 2);
+    K.ux = local(L.unit_upper, R.frame.x), K.uy = local(L.unit_upper, R.frame.y), K.uz = local(L.unit_upper, R.frame.z);
+    K.vx = local(L.unit_lower, R.frame.x), K.vy = local(L.unit_lower, R.frame.y), K.vz = local(L.unit_lower, R.frame.z);
   }
-  K.closure = L.closure_weight;
-  K.nasal = per_entry(n, [&](size_t i) {
+  K.closure = per([&](size_t i) { return L.closure_weight[i]; });
+  K.nasal = per([&](size_t i) {
     return L.nasal_reach[i] > 0 ? R.medial_sign * L.nasal_reach[i] * L.nasal_taper[i] * float(kLowerLidNasalMm) : 0.f;
   });
   K.ua.resize(n), K.ub.resize(n), K.la.resize(n), K.lb.resize(n), K.ut.resize(n), K.lt.resize(n);
-  for (size_t i = 0; i < n; ++i) {
-    K.ua[i] = L.upper_slot[i].a, K.ub[i] = L.upper_slot[i].b, K.ut[i] = L.upper_slot[i].t;
-    K.la[i] = L.lower_slot[i].a, K.lb[i] = L.lower_slot[i].b, K.lt[i] = L.lower_slot[i].t;
+  for (size_t k = 0; k < n; ++k) {
+    const size_t i = order[k];
+    K.ua[k] = L.upper_slot[i].a, K.ub[k] = L.upper_slot[i].b, K.ut[k] = L.upper_slot[i].t;
+    K.la[k] = L.lower_slot[i].a, K.lb[k] = L.lower_slot[i].b, K.lt[k] = L.lower_slot[i].t;
   }
-  K.contact = L.contact_weight;
-  K.keep = per_entry(n, [&](size_t i) {
+  K.contact = per([&](size_t i) { return L.contact_weight[i]; });
+  K.keep = per([&](size_t i) {
     const float c0 = R.rest_clearance_mm[i];
     return c0 > -kContactMm ? std::max(c0, kContactMm) : c0;
   });
+  std::vector<int32_t> entry_of(n);
+  for (size_t k = 0; k < n; ++k) entry_of[order[k]] = int32_t(k);
   for (uint32_t v : L.margin_vertices) {
     const auto it = std::lower_bound(R.vertices.begin(), R.vertices.end(), v);
     const bool in_region = it != R.vertices.end() && *it == v;
-    K.margin_entry.push_back(in_region ? int32_t(it - R.vertices.begin()) : -1);
+    K.margin_entry.push_back(in_region ? entry_of[size_t(it - R.vertices.begin())] : -1);
     K.margin_rest_local.push_back(R.frame.to_local(rest.positions[v]));
   }
 }
@@ -253,9 +271,12 @@ void pose_lid_kernel(const EyeLids& L, LidMethod method, const EyeDrive& drive, 
   for (size_t b = 0; b < n; b += kChunk) {
     const size_t e = std::min(n, b + kChunk);
     gaze_stage(K, method, g, b, e, x, y, z);
-    if (blink > 0) closure_stage(K, m, blink, b, e, x, y, z);
+    // The closure and contact stages run over their own entry ranges only.
+    const size_t cb = std::max(b, K.closure_begin), ce = std::min(e, K.closure_end);
+    if (blink > 0 && cb < ce) closure_stage(K, m, blink, cb, ce, x + (cb - b), y + (cb - b), z + (cb - b));
     to_head_frame(L.regions.frame, e - b, x, y, z);
-    if (contact > 0) contact_stage(K, L.eyeball, surface, float(contact), b, e, x, y, z);
+    const size_t ke = std::min(e, K.contact_end);
+    if (contact > 0 && b < ke) contact_stage(K, L.eyeball, surface, float(contact), b, ke, x, y, z);
     const uint32_t* v = K.vertex.data() + b;
     for (size_t i = 0; i < e - b; ++i) pos[v[i]] = Vec3(x[i], y[i], z[i]);
   }
