@@ -1,11 +1,13 @@
 // The benchmark cases' bodies (see bench_cases.hpp).
 #include "bench_cases.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstring>
 #include <thread>
 
+#include "palpebra/eyes/eye_pose.hpp"
 #include "palpebra/head/auto_rig.hpp"
 #include "palpebra/head/builtin_head.hpp"
 #include "palpebra/io/mesh_file.hpp"
@@ -177,27 +179,47 @@ Result<BehaviourEngine> make_bench_behaviour(const Head& head, uint64_t seed) {
   return BehaviourEngine::create(spec, head.rig.eyeballs());
 }
 
-Result<Crowd> Crowd::create(const BenchHead& head, LidMethod method, int heads) {
+const char* crowd_mode_name(CrowdMode m) { return m == CrowdMode::pose ? "pose" : "drive"; }
+
+Result<Crowd> Crowd::create(const BenchHead& head, LidMethod method, int heads, CrowdMode mode) {
   Crowd c;
+  c.head_ = &head;
   c.engine_ = &head.engine(method);
+  c.mode_ = mode;
   c.behaviour_.reserve(size_t(heads));
-  c.meshes_.reserve(size_t(heads));
   for (int i = 0; i < heads; ++i) {
     auto b = make_bench_behaviour(head.head, uint64_t(i + 1));
     if (!b) return b.error();
     c.behaviour_.push_back(std::move(*b));
-    c.meshes_.push_back(head.head.mesh);
   }
+  if (mode == CrowdMode::pose) c.meshes_.assign(size_t(heads), head.head.mesh);
+  else c.drives_.resize(size_t(heads));
   return c;
 }
+
+namespace {
+void drive_head(const EyelidEngine& engine, const LidState& s, HeadDrive& d) {
+  for (int e = 0; e < 2; ++e) {
+    d.eye_rotation[size_t(e)] = eye_rotation(engine.head().rig.eyes[size_t(e)].eyeball, s.gaze.eye[e]).toRotationMatrix();
+    const Side side = Side(e);
+    d.contraction[size_t(e)] = {float(engine.contractions(side, s.lid_pitch(side, 0))[0]),
+                                float(engine.contractions(side, s.lid_pitch(side, 1))[1])};
+    d.yaw_deg[size_t(e)] = float(s.gaze.eye[e].yaw_deg);
+    d.blink[size_t(e)] = float(s.blink[size_t(e)]);
+  }
+}
+}  // namespace
 
 double Crowd::run(int frames, int threads) {
   threads = std::max(1, std::min(threads, heads()));
   auto work = [this, frames, threads](int t) {
     // Thread t animates every threads-th head, frame by frame.
     for (int f = 0; f < frames; ++f)
-      for (size_t i = size_t(t); i < meshes_.size(); i += size_t(threads))
-        engine_->pose(to_lid_state(behaviour_[i].step()), meshes_[i]);
+      for (size_t i = size_t(t); i < behaviour_.size(); i += size_t(threads)) {
+        const LidState s = to_lid_state(behaviour_[i].step());
+        if (mode_ == CrowdMode::pose) engine_->pose(s, meshes_[i]);
+        else drive_head(*engine_, s, drives_[i]);
+      }
   };
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<std::thread> pool;
@@ -205,6 +227,19 @@ double Crowd::run(int frames, int threads) {
   work(0);
   for (auto& th : pool) th.join();
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+double crowd_rate(Crowd& crowd, int threads, double min_s, int rounds) {
+  int frames = 1;
+  while (true) {
+    const double s = crowd.run(frames, threads);
+    if (s >= min_s || frames > (1 << 24)) break;
+    frames = std::max(frames * 2, int(frames * 1.2 * min_s / std::max(s, 1e-9)));
+  }
+  std::vector<double> rate;
+  for (int r = 0; r < rounds; ++r) rate.push_back(double(crowd.heads()) * frames / crowd.run(frames, threads));
+  std::sort(rate.begin(), rate.end());
+  return rate[rate.size() / 2];
 }
 
 }  // namespace palpebra::bench

@@ -73,20 +73,53 @@ size_t memcpy_touched_bytes(const BenchHead& h);
 std::array<float, 10> dense_weights(const LidState& s);
 extern const std::array<const char*, 10> kDenseShapeNames;
 
+// What a crowd computes per head-frame.
+enum class CrowdMode {
+  // Each head's behaviour step, then EyelidEngine::pose into that head's own
+  // mesh: globes, lids and the normals of the changed region (CPU skinning).
+  pose,
+  // Each head's behaviour step, then only what a GPU needs to pose that head
+  // in a vertex shader from the engine's precomputed per-vertex weights: both
+  // eyes' rotation matrices (Listing) and the lid drive (the contraction of
+  // each lid from its table, thesis eq. 3.10, the horizontal follow, blink).
+  // No vertex is posed on the CPU. Reported separately, never as `pose`.
+  drive,
+};
+const char* crowd_mode_name(CrowdMode m);
+
+// One head's per-frame output in CrowdMode::drive.
+struct HeadDrive {
+  std::array<Eigen::Matrix3f, 2> eye_rotation;
+  std::array<std::array<float, 2>, 2> contraction{};  // [eye][upper, lower], the method's unit
+  std::array<float, 2> yaw_deg{}, blink{};
+};
+
 // A crowd: `heads` copies of one head, each with its own behaviour engine (its
-// own seed) and its own posed mesh, sharing the eyelid engine.
+// own seed) and its own posed mesh (pose) or drive (drive), sharing the eyelid
+// engine.
 class Crowd {
  public:
-  static Result<Crowd> create(const BenchHead& head, LidMethod method, int heads);
+  static Result<Crowd> create(const BenchHead& head, LidMethod method, int heads, CrowdMode mode = CrowdMode::pose);
   // Animates every head for `frames` frames at 60 Hz on `threads` threads; returns wall seconds.
   double run(int frames, int threads);
-  int heads() const { return int(meshes_.size()); }
+  int heads() const { return int(behaviour_.size()); }
+  CrowdMode mode() const { return mode_; }
+  // The head every member is a copy of.
+  const BenchHead& head() const { return *head_; }
 
  private:
+  const BenchHead* head_ = nullptr;
   const EyelidEngine* engine_ = nullptr;
+  CrowdMode mode_ = CrowdMode::pose;
   std::vector<BehaviourEngine> behaviour_;
   std::vector<Mesh> meshes_;
+  std::vector<HeadDrive> drives_;
 };
+
+// Head-frames per wall second of `crowd` on `threads` threads: the frame count
+// is grown until one run takes at least `min_s`, then the median of `rounds`
+// such runs.
+double crowd_rate(Crowd& crowd, int threads, double min_s, int rounds);
 
 // A behaviour engine (idle gaze, default switches, 60 fps) that never finishes.
 Result<BehaviourEngine> make_bench_behaviour(const Head& head, uint64_t seed);

@@ -87,13 +87,26 @@ BENCHMARK(BM_MemcpyTouched)->Arg(0)->Arg(1)->ArgName("ict")->Unit(benchmark::kMi
 
 // A crowd of built-in heads, each with its own behaviour, on 2 threads: one
 // iteration is 10 frames of every head. Counter: head-frames per second.
+// Arguments: heads, lid edge of the built-in head in tenths of a mm (5: the
+// full-resolution head, 30: the crowd level of detail), mode (0 pose: every
+// head's mesh posed on the CPU; 1 drive: eye rotations and lid drive only, for
+// GPU skinning; see bench_cases.hpp: CrowdMode).
 void BM_Crowd(benchmark::State& state) {
+  static std::unique_ptr<BenchHead> lod;
   BenchHead* h = head(0);
+  if (state.range(1) != 5) {
+    if (!lod) {
+      auto l = make_builtin_bench_head(float(state.range(1)) / 10, "builtin-lod");
+      if (l) lod = std::move(*l);
+    }
+    h = lod.get();
+  }
   if (!h) {
     state.SkipWithError("no built-in head");
     return;
   }
-  auto crowd = Crowd::create(*h, LidMethod::palpebra, int(state.range(0)));
+  const CrowdMode mode = state.range(2) ? CrowdMode::drive : CrowdMode::pose;
+  auto crowd = Crowd::create(*h, LidMethod::palpebra, int(state.range(0)), mode);
   if (!crowd) {
     state.SkipWithError(crowd.error().message.c_str());
     return;
@@ -101,7 +114,15 @@ void BM_Crowd(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(crowd->run(10, 2));
   state.counters["head_frames_per_s"] =
       benchmark::Counter(10.0 * double(state.range(0)), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["vertices"] = double(h->vertex_count());
+  state.SetLabel(std::string(crowd_mode_name(mode)) + ", " + h->name);
 }
-BENCHMARK(BM_Crowd)->Arg(64)->ArgName("heads")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Crowd)
+    ->Args({64, 5, 0})
+    ->Args({64, 30, 0})
+    ->Args({64, 5, 1})
+    ->ArgNames({"heads", "lid_edge_dmm", "drive"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace

@@ -209,22 +209,41 @@ int run_bench(const BenchOptions& o) {
   log("timing " + std::to_string(cases.size()) + " cases, " + std::to_string(to.rounds) + " rounds");
   time_cases(cases, to);
 
-  // --- crowd
+  // --- crowds: the full-resolution head posed (CPU skinning), the same at a
+  // crowd level of detail (the built-in head at 3 mm lid edges), and the
+  // drive-only mode (eye rotations + lid drive for GPU skinning, no vertices).
   const int crowd_heads = o.crowd_heads > 0 ? o.crowd_heads : (quick ? 16 : 64);
-  log("crowd of " + std::to_string(crowd_heads) + " built-in heads on " + std::to_string(o.threads) + " threads");
-  auto crowd = bench::Crowd::create(main_head, LidMethod::palpebra, crowd_heads);
-  if (!crowd) {
-    std::fprintf(stderr, "palpebra bench: crowd: %s\n", crowd.error().message.c_str());
-    return 1;
+  struct CrowdResult {
+    std::string key, label, head;
+    bench::CrowdMode mode;
+    size_t vertices = 0, touched = 0;
+    double hfps = 0;
+  };
+  std::vector<CrowdResult> crowds;
+  std::unique_ptr<bench::BenchHead> lod_head;
+  {
+    log("preparing the crowd level of detail (built-in head, lid edge 3 mm)");
+    auto h = bench::make_builtin_bench_head(3.0f, "builtin-3mm");
+    if (h) lod_head = std::move(*h);
+    else notes.push_back("crowd LOD skipped: " + h.error().message);
   }
-  // Frames per round so that a round takes about 2 batches.
-  const double per_frame_s = find_case(cases, main_head.name + "/palpebra")->median_ns() * 1e-9 * crowd_heads / o.threads;
-  const int crowd_frames = std::max(2, int(2 * to.batch_s / std::max(per_frame_s, 1e-9)));
-  (void)crowd->run(crowd_frames, o.threads);  // warm-up
-  std::vector<double> crowd_rate;
-  for (int r = 0; r < to.rounds; ++r)
-    crowd_rate.push_back(double(crowd_heads) * crowd_frames / crowd->run(crowd_frames, o.threads));
-  const double crowd_hfps = median(crowd_rate);
+  auto time_crowd = [&](const bench::BenchHead& h, bench::CrowdMode mode, std::string key, std::string label) -> bool {
+    log("crowd (" + label + ") of " + std::to_string(crowd_heads) + " heads on " + std::to_string(o.threads) +
+        " threads");
+    auto crowd = bench::Crowd::create(h, LidMethod::palpebra, crowd_heads, mode);
+    if (!crowd) {
+      std::fprintf(stderr, "palpebra bench: crowd: %s\n", crowd.error().message.c_str());
+      return false;
+    }
+    const double hfps = bench::crowd_rate(*crowd, o.threads, 2 * to.batch_s, to.rounds);
+    crowds.push_back({std::move(key), std::move(label), h.name, mode, h.vertex_count(),
+                      h.engine(LidMethod::palpebra).touched_vertices().size(), hfps});
+    return true;
+  };
+  if (!time_crowd(main_head, bench::CrowdMode::pose, "crowd", "pose, full resolution")) return 1;
+  if (lod_head && !time_crowd(*lod_head, bench::CrowdMode::pose, "crowd_lod", "pose, LOD 3 mm lid edges")) return 1;
+  if (!time_crowd(main_head, bench::CrowdMode::drive, "crowd_drive", "drive only, for GPU skinning")) return 1;
+  const double crowd_hfps = crowds.front().hfps;
 
   // --- ratios and targets
   nlohmann::ordered_json by_head = nlohmann::ordered_json::object();
@@ -246,6 +265,8 @@ int run_bench(const BenchOptions& o) {
   targets.push_back({"dense-blendshapes / palpebra", ratio_head, ratio[ratio_head]["dense_blendshapes_vs_palpebra"], 10});
   targets.push_back({"naive-waters / palpebra", ratio_head, ratio[ratio_head]["naive_waters_vs_palpebra"], 100});
   targets.push_back({"crowd head-frames/s (" + std::to_string(o.threads) + " threads)", "builtin", crowd_hfps, 1e5});
+  for (size_t i = 1; i < crowds.size(); ++i)
+    targets.push_back({"crowd head-frames/s, " + crowds[i].label, crowds[i].head, crowds[i].hfps, 1e5});
   targets.push_back({"behaviour engine x real time", "builtin", behaviour_x, 1e5});
   if (ratio_head != "ict") notes.push_back("the dense and naive targets are for the ICT head; shown on the built-in head");
 
@@ -265,8 +286,12 @@ int run_bench(const BenchOptions& o) {
   }
   std::printf("\nmemcpy-touched copies %zu bytes per frame on %s\n", bench::memcpy_touched_bytes(main_head),
               main_head.name.c_str());
-  std::printf("crowd: %d heads x %d frames on %d threads: %.0f head-frames/s\n", crowd_heads, crowd_frames,
-              o.threads, crowd_hfps);
+  for (const CrowdResult& c : crowds)
+    std::printf("crowd (%s): %d heads of %s (%zu vertices, %zu touched) on %d threads: %.0f head-frames/s\n",
+                c.label.c_str(), crowd_heads, c.head.c_str(), c.vertices, c.touched, o.threads, c.hfps);
+  std::printf("  pose: behaviour step + EyelidEngine::pose (globes, lids, normals) into each head's own mesh\n"
+              "  drive: behaviour step + both eyes' rotation matrices + each lid's contraction, blink, yaw;\n"
+              "         no vertex posed on the CPU (for a GPU that skins with the engine's weights)\n");
   std::printf("behaviour engine: %.0fx real time\n", behaviour_x);
   if (auto_rig_ms >= 0) std::printf("auto-rig (ict): %.1f ms\n", auto_rig_ms);
   if (export_s >= 0)
@@ -308,8 +333,11 @@ int run_bench(const BenchOptions& o) {
     j["ratios"] = ratio[ratio_head];
     j["ratios"]["head"] = ratio_head;
     j["ratios_by_head"] = by_head;
-    j["crowd"] = {{"head", main_head.name}, {"heads", crowd_heads}, {"frames", crowd_frames},
-                  {"threads", o.threads}, {"head_frames_per_s", crowd_hfps}};
+    for (const CrowdResult& c : crowds)
+      j[c.key] = {{"head", c.head},          {"mode", bench::crowd_mode_name(c.mode)},
+                  {"label", c.label},        {"vertices", c.vertices},
+                  {"touched", c.touched},    {"heads", crowd_heads},
+                  {"threads", o.threads},    {"head_frames_per_s", c.hfps}};
     j["behaviour"] = {{"realtime_x", behaviour_x}};
     if (auto_rig_ms >= 0) j["auto_rig"] = {{"head", "ict"}, {"ms", auto_rig_ms}};
     if (export_s >= 0)

@@ -46,6 +46,14 @@ TEST(BenchCommand, QuickJsonHasTheStableKeysForEveryCase) {
   }
   EXPECT_EQ(j["ratios"]["head"], heads.back()) << "the ratios are the ICT head's when it is there";
   EXPECT_TRUE(j["crowd"]["head_frames_per_s"].is_number());
+  // The crowd modes are reported apart and labelled: the level of detail
+  // names its head, the drive-only mode says it poses no vertex.
+  EXPECT_EQ(j["crowd"]["mode"], "pose");
+  EXPECT_EQ(j["crowd_lod"]["mode"], "pose");
+  EXPECT_EQ(j["crowd_lod"]["head"], "builtin-3mm");
+  EXPECT_LT(j["crowd_lod"]["vertices"].get<double>(), j["crowd"]["vertices"].get<double>());
+  EXPECT_EQ(j["crowd_drive"]["mode"], "drive");
+  EXPECT_TRUE(j["crowd_drive"]["head_frames_per_s"].is_number());
   EXPECT_TRUE(j["behaviour"]["realtime_x"].is_number());
   EXPECT_TRUE(j["machine"]["cpu"].is_string());
   std::filesystem::remove(json_path);
