@@ -149,6 +149,8 @@ Result<EngineData> EngineData::build(const Head& head, LidMethod method) {
       }
       L.attached.push_back(a);
       L.attached_root.push_back(root);
+      L.attached_offset.push_back(rest.positions[a[0]] -
+                                  ((1 - root.t) * rest.positions[root.a] + root.t * rest.positions[root.b]));
     }
     keep_only_moving(L);
     build_lid_kernel(rest, method, L);
@@ -156,12 +158,12 @@ Result<EngineData> EngineData::build(const Head& head, LidMethod method) {
   return d;
 }
 
-void EngineData::pose_eye(const Head& head, int e, const EyeDrive& drive, Mesh& out) const {
+void EngineData::pose_eye(const Head& /*head*/, int e, const EyeDrive& drive, Mesh& out) const {
   const EyeLids& L = eyes[e];
   // Gaze stage, blink closure and globe contact, fused (lid_pose_kernel.cpp).
   const double contact = method == LidMethod::palpebra ? 1.0 : drive.blink;
   pose_lid_kernel(L, method, drive, contact, out);
-  move_attached(L, head.mesh, out);
+  move_attached(L, out);
 }
 
 void EngineData::pose_eye_reference(const Head& head, int e, const EyeDrive& drive, Mesh& out) const {
@@ -176,7 +178,7 @@ void EngineData::pose_eye_reference(const Head& head, int e, const EyeDrive& dri
   if (drive.blink > 0) apply_blink_closure(L, drive.blink, out);
   const double contact = method == LidMethod::palpebra ? 1.0 : drive.blink;
   if (contact > 0) keep_lid_on_globe(L, drive.gaze, contact, out);
-  move_attached(L, rest, out);
+  move_attached_reference(L, rest, out);
 }
 
 // Attached parts (lashes, tear line) move with their root on the margin
@@ -184,7 +186,15 @@ void EngineData::pose_eye_reference(const Head& head, int e, const EyeDrive& dri
 // elevation change twists lash cards whose vertices root at different points
 // of the margin (measured on the ICT-FaceKit lashes: about 7x more folded
 // lash triangles at half blink).
-void move_attached(const EyeLids& L, const Mesh& rest, Mesh& out) {
+void move_attached(const EyeLids& L, Mesh& out) {
+  Vec3* __restrict pos = out.positions.data();
+  for (size_t j = 0; j < L.attached.size(); ++j) {
+    const MarginLerp& r = L.attached_root[j];
+    pos[L.attached[j][0]] = L.attached_offset[j] + ((1 - r.t) * pos[r.a] + r.t * pos[r.b]);
+  }
+}
+
+void move_attached_reference(const EyeLids& L, const Mesh& rest, Mesh& out) {
   for (size_t j = 0; j < L.attached.size(); ++j) {
     const uint32_t v = L.attached[j][0];
     const MarginLerp& r = L.attached_root[j];

@@ -89,6 +89,7 @@ struct EyeLids {
   std::vector<float> contact_weight;
   std::vector<std::array<uint32_t, 2>> attached;  // (vertex, margin vertex it follows), as the rig gives them
   std::vector<MarginLerp> attached_root;          // per attached vertex: its nearest point on that margin
+  std::vector<Vec3> attached_offset;              // per attached vertex: its rest position minus its root's
   // Margins for the closure stage: upper margin vertices then lower (each sorted
   // medial -> lateral), and per region vertex where its canthal coordinate falls
   // on each margin, as slots into margin_vertices.
@@ -167,7 +168,10 @@ void keep_lid_on_globe(const EyeLids& lids, const Vec3& gaze, double strength, M
 // per-stage functions above.
 void build_lid_kernel(const Mesh& rest, LidMethod method, EyeLids& lids);
 void pose_lid_kernel(const EyeLids& lids, LidMethod method, const EyeDrive& drive, double contact, Mesh& out);
-// Moves each attached vertex (lashes) with its root on the margin (translation).
-void move_attached(const EyeLids& lids, const Mesh& rest, Mesh& out);
+// Moves each attached vertex (lashes) with its root on the margin (translation):
+// its rest offset from the root plus the root's posed position (move_attached),
+// or rest + (posed root − rest root) as the reference computes it.
+void move_attached(const EyeLids& lids, Mesh& out);
+void move_attached_reference(const EyeLids& lids, const Mesh& rest, Mesh& out);
 
 }  // namespace palpebra::detail

@@ -23,7 +23,7 @@ struct Diff {
 };
 
 Diff compare(const EyelidEngine& e, const LidState& s) {
-  const Mesh& rest = test_head().mesh;
+  const Mesh& rest = e.head().mesh;
   Mesh fast = rest, ref = rest;
   e.pose(s, fast);
   e.pose_reference(s, ref);
@@ -84,4 +84,50 @@ TEST(LidKernel, PoseIsDeterministicAndPureOfThePreviousFrame) {
   e.pose(a, m2);
   EXPECT_EQ(m1.positions, m2.positions);
   EXPECT_EQ(m1.normals, m2.normals);
+}
+
+TEST(LidKernel, AttachedLashesFollowTheirMarginRootAsInTheReference) {
+  // The built-in head has no lashes: give it a lash strip on each upper margin
+  // (two rows of vertices 1 and 2 mm in front of and above each margin vertex,
+  // bound to it), as scanned heads have (ICT-FaceKit). pose() moves them by
+  // their precomputed rest offset from the root; pose_reference() by the
+  // root's displacement. Contract: they agree within 1e-4 mm, and the lashes
+  // move.
+  Head head = test_head();
+  Mesh lashes;
+  const uint16_t part = lashes.add_part("lashes", PartKind::lashes);
+  std::vector<std::pair<int, uint32_t>> root;  // per lash vertex: eye, margin vertex
+  for (int e = 0; e < 2; ++e) {
+    const auto& margin = head.rig.eyes[e].upper_margin;
+    const uint32_t base = uint32_t(lashes.positions.size());
+    for (uint32_t m : margin)
+      for (float d : {1.0f, 2.0f}) {
+        lashes.positions.push_back(head.mesh.positions[m] + Vec3(0, 0.5f * d, d));
+        root.push_back({e, m});
+      }
+    for (uint32_t k = 0; k + 1 < margin.size(); ++k) {
+      const uint32_t a = base + 2 * k;
+      lashes.triangles.push_back({a, a + 2, a + 1});
+      lashes.triangles.push_back({a + 1, a + 2, a + 3});
+      lashes.triangle_part.push_back(part);
+      lashes.triangle_part.push_back(part);
+    }
+  }
+  const uint32_t first = append_mesh(head.mesh, lashes);
+  for (uint32_t i = 0; i < root.size(); ++i) head.rig.eyes[root[i].first].attached.push_back({first + i, root[i].second});
+  compute_normals(head.mesh);
+  auto engine = EyelidEngine::create(head, LidMethod::palpebra);
+  ASSERT_TRUE(engine.ok()) << engine.error().message;
+  double worst = 0, moved = 0;
+  for (const LidState& s : {state_of(0, 30, 0), state_of(20, -30, 0.5), state_of(-10, 0, 1.0)}) {
+    Mesh fast = head.mesh, ref = head.mesh;
+    engine->pose(s, fast);
+    engine->pose_reference(s, ref);
+    for (uint32_t v = first; v < head.mesh.positions.size(); ++v) {
+      worst = std::max(worst, double((fast.positions[v] - ref.positions[v]).cwiseAbs().maxCoeff()));
+      moved = std::max(moved, double((ref.positions[v] - head.mesh.positions[v]).norm()));
+    }
+  }
+  EXPECT_LT(worst, 1e-4);
+  EXPECT_GT(moved, 1.0) << "the lashes move with the lid";
 }
