@@ -151,15 +151,36 @@ Result<EngineData> EngineData::build(const Head& head, LidMethod method) {
       }
       L.attached.push_back(a);
       L.attached_root.push_back(root);
+      L.attached_offset.push_back(rest.positions[a[0]] -
+                                  ((1 - root.t) * rest.positions[root.a] + root.t * rest.positions[root.b]));
     }
     record_expression_fade(L.regions, expression_fade[size_t(e)], rest.positions.size());
     keep_only_moving(L);
+    build_lid_kernel(rest, method, L);
   }
   build_expression_stage(head, d, expression_fade);
   return d;
 }
 
 void EngineData::pose_eye(const Head& head, int e, const EyeDrive& drive, Mesh& out) const {
+  const EyeLids& L = eyes[e];
+  const double contact = method == LidMethod::palpebra ? 1.0 : drive.blink;
+  if (drive.skin) {
+    // With an expression the skin field goes in between the blink closure and
+    // the globe contact (as in pose_eye_reference), so the fused pass runs
+    // without its contact stage, and the kernel's contact stage follows.
+    pose_lid_kernel(L, method, drive, 0.0, out);
+    apply_expression_skin(expression.eyes[size_t(e)], *drive.skin, head.mesh, out);
+    contact_lid_kernel(L, drive, contact, out);
+  } else {
+    // Gaze stage, blink closure and globe contact, fused (lid_pose_kernel.cpp).
+    pose_lid_kernel(L, method, drive, contact, out);
+    reset_expression_skin(expression.eyes[size_t(e)], head.mesh, out);
+  }
+  move_attached(L, out);
+}
+
+void EngineData::pose_eye_reference(const Head& head, int e, const EyeDrive& drive, Mesh& out) const {
   const EyeLids& L = eyes[e];
   const Mesh& rest = head.mesh;
   switch (method) {
@@ -173,11 +194,23 @@ void EngineData::pose_eye(const Head& head, int e, const EyeDrive& drive, Mesh& 
   else reset_expression_skin(expression.eyes[size_t(e)], rest, out);
   const double contact = method == LidMethod::palpebra ? 1.0 : drive.blink;
   if (contact > 0) keep_lid_on_globe(L, drive.gaze, contact, out);
-  // Attached parts (lashes, tear line) move with their root on the margin
-  // polyline. OUR CHOICE: translation only. Turning them with the lid's
-  // elevation change twists lash cards whose vertices root at different points
-  // of the margin (measured on the ICT-FaceKit lashes: about 7x more folded
-  // lash triangles at half blink).
+  move_attached_reference(L, rest, out);
+}
+
+// Attached parts (lashes, tear line) move with their root on the margin
+// polyline. OUR CHOICE: translation only. Turning them with the lid's
+// elevation change twists lash cards whose vertices root at different points
+// of the margin (measured on the ICT-FaceKit lashes: about 7x more folded
+// lash triangles at half blink).
+void move_attached(const EyeLids& L, Mesh& out) {
+  Vec3* __restrict pos = out.positions.data();
+  for (size_t j = 0; j < L.attached.size(); ++j) {
+    const MarginLerp& r = L.attached_root[j];
+    pos[L.attached[j][0]] = L.attached_offset[j] + ((1 - r.t) * pos[r.a] + r.t * pos[r.b]);
+  }
+}
+
+void move_attached_reference(const EyeLids& L, const Mesh& rest, Mesh& out) {
   for (size_t j = 0; j < L.attached.size(); ++j) {
     const uint32_t v = L.attached[j][0];
     const MarginLerp& r = L.attached_root[j];
@@ -258,29 +291,59 @@ std::array<double, 2> EyelidEngine::contractions(Side eye, double pitch_deg) con
   return {contraction_at(t.upper, pitch_deg), contraction_at(t.lower, pitch_deg)};  // thesis eq. 3.10
 }
 
+namespace {
+// One eye's drive for a state: its angles, line of sight, the contractions its
+// lids' tables give (thesis eq. 3.10) and its blink.
+detail::EyeDrive eye_drive(const Head& head, const std::array<EyeCalibration, 2>& tables, const LidState& state,
+                           int e) {
+  detail::EyeDrive drive;
+  drive.angles = state.gaze.eye[e];
+  drive.gaze = eye_gaze_direction(head.rig.eyes[e].eyeball, drive.angles);
+  // Each lid's table is read at the angle that lid follows (its lid saccade
+  // may lag the eye), thesis eq. 3.10.
+  const EyeCalibration& t = tables[size_t(e)];
+  drive.k_upper = contraction_at(t.upper, state.lid_pitch(Side(e), 0));
+  drive.k_lower = contraction_at(t.lower, state.lid_pitch(Side(e), 1));
+  drive.blink = std::clamp(state.blink[e], 0.0, 1.0);
+  return drive;
+}
+
+// The same with the expression's lid contractions, closure and skin field
+// (docs/expressions.md); no expression: exactly the gaze-only drive.
+// `skin` (the state's skin-muscle intensities) must outlive the drive.
+detail::EyeDrive expression_drive(const detail::EngineData& d, const Head& head,
+                                  const std::array<EyeCalibration, 2>& tables, const LidState& state,
+                                  const detail::SkinIntensities& skin, int e) {
+  detail::EyeDrive drive = eye_drive(head, tables, state, e);
+  if (!state.expression.is_zero()) detail::drive_expression(d.expression, e, state.expression, skin, drive);
+  return drive;
+}
+
+// Normals of the posed region: the lids', or the lids' and the expression
+// skin's while an expression is on (the skin outside the lids is reset first).
+void update_posed_normals(const detail::EngineData& d, const Head& head, const LidState& state, Mesh& out) {
+  const bool with_skin = !state.expression.is_zero() && d.expression.unavailable.empty();
+  if (!with_skin) detail::reset_expression_normals(d.expression, head.mesh, out);
+  if (d.update_normals && out.normals.size() == out.positions.size())
+    update_normals(out, with_skin ? d.expression.normals : d.normals);
+}
+}  // namespace
+
 void EyelidEngine::pose(const LidState& state, Mesh& out) const {
   const Head& head = *head_;
   pose_eyeballs(head.mesh, data_->eyeballs, state.gaze, out);
-  // The expression (docs/expressions.md); none: exactly the gaze-only pose.
-  const bool expression = !state.expression.is_zero();
   const detail::SkinIntensities skin = ExpressionField::intensities(state.expression);
-  for (int e = 0; e < 2; ++e) {
-    detail::EyeDrive drive;
-    drive.angles = state.gaze.eye[e];
-    drive.gaze = eye_gaze_direction(head.rig.eyes[e].eyeball, drive.angles);
-    // Each lid's table is read at the angle that lid follows (its lid saccade
-    // may lag the eye), thesis eq. 3.10.
-    const EyeCalibration& t = tables()[size_t(e)];
-    drive.k_upper = contraction_at(t.upper, state.lid_pitch(Side(e), 0));
-    drive.k_lower = contraction_at(t.lower, state.lid_pitch(Side(e), 1));
-    drive.blink = std::clamp(state.blink[e], 0.0, 1.0);
-    if (expression) detail::drive_expression(data_->expression, e, state.expression, skin, drive);
-    data_->pose_eye(head, e, drive, out);
-  }
-  const bool with_skin = expression && data_->expression.unavailable.empty();
-  if (!with_skin) detail::reset_expression_normals(data_->expression, head.mesh, out);
-  if (data_->update_normals && out.normals.size() == out.positions.size())
-    update_normals(out, with_skin ? data_->expression.normals : data_->normals);
+  for (int e = 0; e < 2; ++e) data_->pose_eye(head, e, expression_drive(*data_, head, tables(), state, skin, e), out);
+  update_posed_normals(*data_, head, state, out);
+}
+
+void EyelidEngine::pose_reference(const LidState& state, Mesh& out) const {
+  const Head& head = *head_;
+  pose_eyeballs(head.mesh, data_->eyeballs, state.gaze, out);
+  const detail::SkinIntensities skin = ExpressionField::intensities(state.expression);
+  for (int e = 0; e < 2; ++e)
+    data_->pose_eye_reference(head, e, expression_drive(*data_, head, tables(), state, skin, e), out);
+  update_posed_normals(*data_, head, state, out);
 }
 
 }  // namespace palpebra
