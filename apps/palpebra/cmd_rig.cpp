@@ -9,6 +9,7 @@
 #include "palpebra/head/auto_rig.hpp"
 #include "palpebra/io/atomic_file.hpp"
 #include "palpebra/io/rig_file.hpp"
+#include "palpebra/lids/lid_measurements.hpp"
 #include "rig_picture.hpp"
 
 namespace palpebra::cli {
@@ -42,6 +43,21 @@ std::string summary(const HeadOptions& h, const Mesh& mesh, const HeadRig& rig, 
                   e.eyeball.radius_mm, re.eyeball_vertices, re.sphere_rms_mm, globe, re.upper_margin_vertices,
                   re.lower_margin_vertices, re.margin_clearance_mm, lids, re.attached_vertices,
                   re.attached_vertices > 0 ? 1.0 : 0.0);
+    s << buf;
+    // The measured globe, and the skin the head itself puts inside it at rest.
+    size_t inside = 0;
+    float deepest = 0;
+    for (uint32_t v : clearance_vertices(mesh, e)) {
+      const float d = eyeball_signed_distance(e.eyeball, e.eyeball.primary_direction, mesh.positions[v]);
+      if (d < 0) ++inside, deepest = std::min(deepest, d);
+    }
+    std::snprintf(buf, sizeof buf,
+                  "      globe surface: measured profile, corneal apex %.2f mm, %.2f-%.2f mm from the centre, "
+                  "up to %.2f mm off axisymmetric\n"
+                  "      skin inside the globe at rest: %zu vertices, deepest %.2f mm (the palpebra method puts it on "
+                  "the globe)\n",
+                  re.globe_apex_mm, re.globe_min_radius_mm, re.globe_max_radius_mm, re.globe_azimuthal_spread_mm, inside,
+                  -deepest);
     s << buf;
   }
   for (const std::string& n : r.notes) s << "note: " << n << "\n";

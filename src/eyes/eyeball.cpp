@@ -4,10 +4,15 @@
 // R) on the limbus circle of diameter D. Two spheres meet in one circle, so the
 // part of the corneal ball outside the scleral ball lies wholly beyond the limbus
 // plane: the eyeball body is exactly the union of the two balls.
+//
+// A measured GlobeProfile replaces both balls (eyeball.hpp); the cornea, or the
+// profile's axis, points along the optical axis turned with the eye.
 #include "palpebra/eyes/eyeball.hpp"
 
 #include <algorithm>
 #include <cmath>
+
+#include "palpebra/eyes/listing.hpp"
 
 namespace palpebra {
 
@@ -30,7 +35,15 @@ float Eyeball::cornea_height_mm() const {
   return cornea_radius_mm - std::sqrt(std::max(0.f, cornea_radius_mm * cornea_radius_mm - h * h));
 }
 
-float Eyeball::apex_distance_mm() const { return cornea_centre_offset(*this) + cornea_radius_mm; }
+float Eyeball::apex_distance_mm() const {
+  if (profile) return profile->radius_mm[0];
+  return cornea_centre_offset(*this) + cornea_radius_mm;
+}
+
+float Eyeball::surface_relief_mm() const {
+  if (profile) return profile->max_radius_mm() - profile->min_radius_mm();
+  return std::max(0.f, apex_distance_mm() - radius_mm);
+}
 
 std::array<Eyeball, 2> average_adult_eyes() {
   std::array<Eyeball, 2> e;
@@ -41,15 +54,28 @@ std::array<Eyeball, 2> average_adult_eyes() {
   return e;
 }
 
+Vec3 turned_optical_axis(const Eyeball& eye, const Vec3& gaze) {
+  const Vec3 primary = eye.primary_direction.normalized(), optical = eye.optical_axis.normalized();
+  if ((optical - primary).squaredNorm() < 1e-12f) return gaze;
+  return (listing_rotation(primary, gaze.normalized()) * optical).normalized();
+}
+
 float eyeball_signed_distance(const Eyeball& eye, const Vec3& gaze, const Vec3& p) {
-  const float d_sclera = (p - eye.centre).norm() - eye.radius_mm;
-  const Vec3 cc = eye.centre + cornea_centre_offset(eye) * gaze;
-  const float d_cornea = (p - cc).norm() - eye.cornea_radius_mm;
-  return std::min(d_sclera, d_cornea);
+  return eyeball_surface(eye, gaze).signed_distance(p - eye.centre);
 }
 
 EyeballSurface eyeball_surface(const Eyeball& eye, const Vec3& gaze) {
-  return {eye.radius_mm, cornea_centre_offset(eye), eye.cornea_radius_mm, gaze};
+  EyeballSurface s;
+  s.radius_mm = eye.radius_mm;
+  s.cornea_offset_mm = cornea_centre_offset(eye);
+  s.cornea_radius_mm = eye.cornea_radius_mm;
+  s.gaze = gaze;
+  s.axis = turned_optical_axis(eye, gaze);
+  if (eye.profile) {
+    s.measured = true;
+    s.profile = *eye.profile;
+  }
+  return s;
 }
 
 float eyeball_surface_radius(const Eyeball& eye, const Vec3& gaze, const Vec3& dir) {

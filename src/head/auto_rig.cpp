@@ -7,6 +7,8 @@
 
 #include "palpebra/geometry/sphere_fit.hpp"
 #include "palpebra/head/eyeball_detection.hpp"
+#include "palpebra/head/globe_profile_measurement.hpp"
+#include "palpebra/head/iris_aperture.hpp"
 #include "palpebra/head/lid_opening_detection.hpp"
 
 namespace palpebra {
@@ -40,8 +42,10 @@ void bind_attached(const Mesh& mesh, HeadRig& rig) {
     float best_d = std::numeric_limits<float>::infinity();
     for (int i = 0; i < 2; ++i) {
       const EyeRig& e = rig.eyes[i];
-      // Only parts around the lids: within the orbit.
-      if ((mesh.positions[v] - e.eyeball.centre).norm() > e.eyeball.radius_mm + 12.f) continue;
+      // Only parts around the lids: within the orbit, 12 mm beyond the globe's
+      // outermost surface (its measured profile's largest radius, when it has one).
+      const float outer = std::max(e.eyeball.radius_mm, e.eyeball.profile ? e.eyeball.profile->max_radius_mm() : 0.f);
+      if ((mesh.positions[v] - e.eyeball.centre).norm() > outer + 12.f) continue;
       for (const auto* margin : {&e.upper_margin, &e.lower_margin})
         for (uint32_t m : *margin) {
           const float d = (mesh.positions[v] - mesh.positions[m]).squaredNorm();
@@ -75,12 +79,29 @@ Result<HeadRig> auto_rig(const Mesh& mesh, RigReport* report) {
     f = (f - f.dot(x) * x).normalized();
     const Vec3 up = f.cross(x).normalized();
     for (EyeRig& e : rig.eyes) {
-      e.eyeball.optical_axis = e.eyeball.primary_direction.normalized();
+      // Where the iris points: the axis of its front (a scan's whole inner iris
+      // globe has its centroid near the centre, 2.3° off that axis for ICT).
+      const IrisAperture iris = measure_iris_aperture(mesh, e.eyeball);
+      e.eyeball.optical_axis = iris.found ? iris.axis : e.eyeball.primary_direction.normalized();
       e.eyeball.primary_direction = f;
       e.eyeball.up = up;
     }
     r.notes.push_back("primary gaze: straight ahead of the head, from the mean of both eyes' detected lines of sight");
   }
+  // The globe's own shape (scans are rarely a sphere with a corneal cap): the
+  // lids rest on, and are kept off, the measured surface.
+  for (int i = 0; i < 2; ++i) {
+    Eyeball& eb = rig.eyes[i].eyeball;
+    Result<GlobeProfileMeasurement> p = measure_globe_profile(mesh, eb);
+    if (!p) return Error{std::string(side_name(eb.side)) + " eye: " + p.error().message};
+    eb.profile = p->profile;
+    r.eyes[i].globe_apex_mm = p->profile.radius_mm.front();
+    r.eyes[i].globe_min_radius_mm = p->profile.min_radius_mm();
+    r.eyes[i].globe_max_radius_mm = p->profile.max_radius_mm();
+    r.eyes[i].globe_azimuthal_spread_mm = p->max_azimuthal_spread_mm;
+  }
+  r.notes.push_back("globe: each eye turns about the centre of its posterior scleral sphere; its surface is the "
+                    "measured radial profile about the optical axis (the outermost shell, largest over azimuths)");
   for (int i = 0; i < 2; ++i) {
     Result<LidOpening> o = detect_lid_opening(mesh, rig.eyes[i].eyeball, rig.eyes[1 - i].eyeball);
     if (!o) return o.error();

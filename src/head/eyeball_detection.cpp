@@ -163,8 +163,29 @@ Result<std::array<Eyeball, 2>> detect_eyeballs(const Mesh& mesh) {
           }
     Vec3 dir = Vec3::UnitZ();
     if (n > 0) {
-      const Vec3 d = sum / static_cast<float>(n) - e.centre;
+      const Vec3 front = sum / static_cast<float>(n);
+      const Vec3 d = front - e.centre;
       if (d.norm() > 1e-3f * e.radius_mm) dir = d.normalized();
+      // Centre of rotation: the centre of the posterior sclera, fitted to the
+      // largest shell's vertices behind the plane through the centre normal to
+      // the line of sight (twice, the second time about the first result), so
+      // that a corneal bulge or a front that is not spherical does not pull the
+      // centre forward (ICT-FaceKit: 1.2 mm behind the whole-shell fit).
+      for (int pass = 0; pass < 2; ++pass) {
+        points.clear();
+        for (uint32_t v : pieces[g.primary].vertices)
+          if ((mesh.positions[v] - e.centre).dot(dir) < 0) points.push_back(mesh.positions[v]);
+        if (points.size() < kMinVertices) break;
+        const SphereFit back = fit_sphere(points);
+        if (!back.ok || !(back.radius >= kMinRadiusMm && back.radius <= kMaxRadiusMm) ||
+            (back.centre - f.centre).norm() > 0.25f * f.radius)
+          break;
+        const Vec3 d2 = front - back.centre;
+        if (d2.norm() <= 1e-3f * back.radius) break;
+        e.centre = back.centre;
+        e.radius_mm = back.radius;
+        dir = d2.normalized();
+      }
     }
     e.primary_direction = dir;
     Vec3 up = Vec3::UnitY() - Vec3::UnitY().dot(dir) * dir;

@@ -64,6 +64,7 @@ Result<void> write_rig_json(const std::filesystem::path& path, const HeadRig& ri
     je["primary_direction"] = vec(e.eyeball.primary_direction);
     je["up"] = vec(e.eyeball.up);
     je["optical_axis"] = vec(e.eyeball.optical_axis);
+    if (e.eyeball.profile) je["globe_profile_mm"] = e.eyeball.profile->radius_mm;
     je["eyeball_vertices"] = e.eyeball.vertices;
     je["upper_margin"] = e.upper_margin;
     je["lower_margin"] = e.lower_margin;
@@ -105,6 +106,18 @@ Result<HeadRig> read_rig_json(const std::filesystem::path& path, const Mesh& mes
       e.eyeball.up = r.vec3(je.value("up", json::array({0, 1, 0})), base + ".up").normalized();
       e.eyeball.optical_axis =
           je.contains("optical_axis") ? r.vec3(je["optical_axis"], base + ".optical_axis").normalized() : e.eyeball.primary_direction;
+      if (je.contains("globe_profile_mm")) {
+        const json& jp = je["globe_profile_mm"];
+        const std::string field = base + ".globe_profile_mm";
+        constexpr size_t n = GlobeProfile::kSamples;
+        if (!jp.is_array() || jp.size() != n)
+          throw Failure(r.at(field) + "expected an array of " + std::to_string(n) +
+                        " radii (mm), from the corneal apex to the posterior pole");
+        GlobeProfile profile;
+        for (size_t i = 0; i < n; ++i)
+          profile.radius_mm[i] = r.number(jp[i], field + "[" + std::to_string(i) + "]", 1, 100);
+        e.eyeball.profile = profile;
+      }
       e.eyeball.vertices = r.indices(je.value("eyeball_vertices", json()), base + ".eyeball_vertices");
       e.upper_margin = r.indices(je.value("upper_margin", json()), base + ".upper_margin");
       e.lower_margin = r.indices(je.value("lower_margin", json()), base + ".lower_margin");

@@ -34,12 +34,13 @@ void keep_entries(std::vector<T>& v, const std::vector<uint8_t>& keep) {
 
 // Drops the region vertices no stage of this method can move: zero gaze,
 // closure and contact weights (contact only matters within the cornea's reach:
-// its bulge beyond the sclera sphere is about 1 mm).
+// the surface's relief, about 1 mm beyond the sclera sphere for the built-in
+// globe, 2.7 mm for ICT-FaceKit's measured one).
 void keep_only_moving(EyeLids& L) {
   LidRegions& R = L.regions;
   const size_t n = R.vertices.size();
   std::vector<uint8_t> keep(n, 0);
-  const float bulge = L.eyeball.apex_distance_mm() - L.eyeball.radius_mm;
+  const float bulge = L.eyeball.surface_relief_mm();
   for (size_t i = 0; i < n; ++i) {
     const bool gaze = (!L.lift_weight.empty() && (L.lift_weight[i] > 0 || L.turn_weight[i] > 0)) ||
                       (!L.unit_upper.empty() && (L.unit_upper[i] != Vec3::Zero() || L.unit_lower[i] != Vec3::Zero()));

@@ -1,17 +1,22 @@
 // Keeping the lid skin on, never in, the globe.
 //
-// The eyeball is the sclera sphere joined with the corneal ball, the cornea
-// turned to the current gaze (eyeball.hpp). The body is star-shaped about the
-// eye's centre, so a point lies outside it exactly when its distance from the
-// centre is at least the surface's radius along the same ray. Each lid vertex
-// keeps at least its rest (radial) clearance c0: where the turned cornea would
-// bring the surface closer, the vertex is pushed out along its ray to
+// The eyeball is the sclera sphere joined with the corneal ball, or a scan's
+// measured profile, turned with the eye (eyeball.hpp). The body is star-shaped
+// about the eye's centre, so a point lies outside it exactly when its distance
+// from the centre is at least the surface's radius along the same ray. Each lid
+// vertex keeps at least its rest (radial) clearance c0: where the turned cornea
+// would bring the surface closer, the vertex is pushed out along its ray to
 // surface + max(c0, kContactMm). Inner (posterior) lid vertices therefore stay
 // in contact with the globe, and outer ones move by the same amount, so the lid
-// keeps its thickness as the cornea passes beneath it. The push fades out for
-// skin whose rest clearance exceeds 3–5 mm (skin that far from the globe is not
-// lid resting on it; the cornea's bulge beyond the sclera sphere is only
-// ≈ 1 mm, so such skin is never reached by it under rotations about the centre).
+// keeps its thickness as the cornea passes beneath it. OUR CHOICE: skin that the
+// head itself puts inside the globe at rest (c0 < 0; ICT-FaceKit's lid margins
+// by up to 0.6 mm and its socket lining behind them by up to 1.9 mm, against
+// the measured globe) is put on the globe too, so the lids never enter the eye,
+// in primary position included. The push fades out for skin whose rest
+// clearance exceeds 3–5 mm (skin that far from the globe is not lid resting on
+// it; the surface's relief, the cornea's bulge, is about 1 mm for the built-in
+// globe and 2.7 mm for ICT's, so such skin is never reached by it under
+// rotations about the centre).
 #include <algorithm>
 #include <cmath>
 
@@ -36,7 +41,7 @@ void keep_lid_on_globe(const EyeLids& lids, const Vec3& gaze, double strength, M
     if (r <= 1e-6f) continue;
     const Vec3 dir = q / r;
     const float c0 = R.rest_clearance_mm[i];
-    const float keep = c0 > -kContactMm ? std::max(c0, kContactMm) : c0;
+    const float keep = std::max(c0, kContactMm);
     const float target = surface.radius_along(dir) + keep;
     if (r < target) out.positions[v] = eye.centre + (r + w * (target - r)) * dir;
   }

@@ -39,8 +39,9 @@ EyeMeasurement measure_eye(const Mesh& rest, const Mesh& posed, const EyeRig& ey
   m.aperture_mm = double(up_now.y()) - double(lo_now.y());
   m.fissure_width_mm = (posed.positions[eye.lateral_canthus()] - posed.positions[eye.medial_canthus()]).norm();
   const Vec3 gaze = eye_gaze_direction(eye.eyeball, applied);
+  const EyeballSurface globe = eyeball_surface(eye.eyeball, gaze);  // = eyeball_signed_distance, set up once
   float mind = std::numeric_limits<float>::infinity();
-  for (uint32_t v : clearance_set) mind = std::min(mind, eyeball_signed_distance(eye.eyeball, gaze, posed.positions[v]));
+  for (uint32_t v : clearance_set) mind = std::min(mind, globe.signed_distance(posed.positions[v] - eye.eyeball.centre));
   m.min_clearance_mm = clearance_set.empty() ? 0.0 : double(mind);
   return m;
 }

@@ -11,6 +11,7 @@
 #include <limits>
 
 #include "palpebra/eyes/eye_pose.hpp"
+#include "palpebra/head/iris_aperture.hpp"
 #include "palpebra/render/gl_context.hpp"
 #include "palpebra/render/mask_label.hpp"
 #include "shaders.hpp"
@@ -391,9 +392,15 @@ Result<void> Renderer::set_mesh(const Mesh& input, const HeadRig& rig) {
     for (uint32_t v : iris) sum += mesh->positions[v] - s.centre;
     for (uint32_t v : pupil) sum += mesh->positions[v] - s.centre;
     const size_t count = iris.size() + pupil.size();
-    // a whole-globe iris part has its centroid near the centre: keep the primary direction
-    if (count > 0 && sum.norm() / float(count) > 0.3f * s.radius) {
-      const Vec3 axis = sum.normalized();
+    // A whole-globe iris part has its centroid near the centre: its axis is that
+    // of its front, measured on the mesh as given (posed or not), and its pupil
+    // is the aperture in that front (iris_aperture.hpp), so the drawn pupil
+    // covers the scan's own pupil hole however the eye is turned.
+    const bool whole_globe_iris = !(count > 0 && sum.norm() / float(count) > 0.3f * s.radius);
+    IrisAperture aperture;
+    if (whole_globe_iris && !iris.empty()) aperture = measure_iris_aperture(*mesh, rig.eyes[e].eyeball);
+    const Vec3 axis = !whole_globe_iris ? Vec3(sum.normalized()) : aperture.found ? aperture.axis : s.axis;
+    if (axis != s.axis) {
       const Quat q = Quat::FromTwoVectors(s.axis, axis);
       s.axis = axis;
       s.up = (q * s.up).normalized();
@@ -410,6 +417,7 @@ Result<void> Renderer::set_mesh(const Mesh& input, const HeadRig& rig) {
     // keep the limbus from the rig for its iris.
     if (float r = radius(iris); r > 1.f && r < 0.7f * s.radius) s.iris_radius = r;
     if (float r = radius(pupil); r > 0.3f) s.pupil_radius = r;
+    else if (aperture.pupil_radius_mm > 0.3f) s.pupil_radius = std::round(aperture.pupil_radius_mm * 100) / 100;
     else s.pupil_radius = 0.29f * s.iris_radius;  // iris parts that carry the pupil in a texture
   }
   // Lashes: thin geometric strands are drawn as they are; wide cards (scanned

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "palpebra/geometry/sphere_fit.hpp"
 #include "palpebra/head/eyeball_detection.hpp"
 
 namespace palpebra {
@@ -105,6 +106,40 @@ TEST(EyeballDetection, NestedIrisShellMergesAndGivesTheLineOfSight) {
     EXPECT_GT(eye.primary_direction.dot(dir), std::cos(float(deg_to_rad(1.0))));
     EXPECT_NEAR(eye.up.dot(eye.primary_direction), 0.0f, 1e-5f);
     EXPECT_GT(eye.up.y(), 0.98f);
+  }
+}
+
+// The centre of rotation is the centre of the posterior scleral sphere, not
+// of the whole shell: a sclera shell whose front bulges into a cornea (rays
+// within 30° of the axis pushed out onto a 7.8 mm corneal ball, as scanned
+// globes are modelled) is found at its posterior sphere's centre, where a
+// whole-shell fit lies pulled toward the cornea.
+TEST(EyeballDetection, CentreIsThePosteriorScleralSphereBehindACornealBulge) {
+  Mesh m;
+  const uint16_t sclera = m.add_part("sclera", PartKind::sclera), iris = m.add_part("iris", PartKind::iris);
+  const float R = 12.0f, rc = 7.8f, offset = 5.2f;  // corneal ball centred 5.2 mm in front of the centre
+  for (const Vec3& c : {kLeft, kRight}) {
+    auto shell = add_sphere(m, c, R, sclera, 180.0f, 32, 48);
+    for (uint32_t v : shell) {
+      const Vec3 d = (m.positions[v] - c).normalized();
+      const float b = offset * d.z(), disc = b * b - offset * offset + rc * rc;
+      if (disc > 0) m.positions[v] = c + std::max(R, b + std::sqrt(disc)) * d;
+    }
+    add_sphere(m, c + Vec3(0, 0, 2.5f), 6.0f, iris, 60.0f);  // an iris cap behind the cornea
+  }
+  std::vector<Vec3> left_shell;
+  for (size_t f = 0; f < m.triangles.size(); ++f)
+    if (m.part_of(f) == sclera)
+      for (uint32_t v : m.triangles[f])
+        if (m.positions[v].x() > 0) left_shell.push_back(m.positions[v]);
+  const SphereFit whole = fit_sphere(left_shell);
+  ASSERT_GT((whole.centre - kLeft).norm(), 0.15f);  // the bulge pulls a whole-shell fit forward
+  auto eyes = detect_eyeballs(m);
+  ASSERT_TRUE(eyes.ok()) << eyes.error().message;
+  for (int e = 0; e < 2; ++e) {
+    EXPECT_LT(((*eyes)[e].centre - (e == 0 ? kLeft : kRight)).norm(), 0.02f);
+    EXPECT_NEAR((*eyes)[e].radius_mm, R, 0.02f);
+    EXPECT_GT((*eyes)[e].primary_direction.z(), 0.999f);
   }
 }
 

@@ -2,6 +2,7 @@
 // sclera and iris shells together), both lid openings, and the eyelash strips.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 
 #include "palpebra/geometry/sphere_fit.hpp"
@@ -123,5 +124,40 @@ TEST(AutoRigIct, TransformedScanIsRiggedTheSame) {
     auto r = auto_rig(split);
     ASSERT_TRUE(r.ok()) << r.error().message;
     same(*r, Eigen::Affine3f::Identity(), "quads split the other way");
+  }
+}
+
+// ICT's globe is not a sphere with a corneal cap: the auto-rig measures its
+// surface (a radial profile about the centre of rotation and optical axis, the
+// largest over azimuths). Every vertex of the scan's sclera and iris shells
+// lies within it, the cornea bulges beyond the posterior sphere, and the
+// profile at the back is that sphere.
+TEST(AutoRigIct, MeasuredGlobeContainsTheScansEyeball) {
+  if (!std::filesystem::exists(kIct)) GTEST_SKIP() << "ICT-FaceKit head not found at " << kIct << " (../shared absent)";
+  const Mesh* m = ict_mesh();
+  ASSERT_NE(m, nullptr);
+  RigReport report;
+  Result<HeadRig> rig = auto_rig(*m, &report);
+  ASSERT_TRUE(rig.ok()) << rig.error().message;
+  for (int e = 0; e < 2; ++e) {
+    const Eyeball& eye = rig->eyes[e].eyeball;
+    ASSERT_TRUE(eye.profile.has_value());
+    const EyeballSurface s = eyeball_surface(eye, eye.primary_direction);
+    float worst_outside = -1e9f, mean_gap = 0;
+    for (uint32_t v : eye.vertices) {
+      const Vec3 q = m->positions[v] - eye.centre;
+      const float gap = q.norm() - s.radius_along(q.normalized());
+      worst_outside = std::max(worst_outside, gap);
+      mean_gap += gap;
+    }
+    mean_gap /= float(eye.vertices.size());
+    std::printf("[ICT %s eye] globe profile: apex %.2f mm, %.2f-%.2f mm, azimuthal spread up to %.2f mm; shell vertices "
+                "at most %+.3f mm outside it\n",
+                side_name(eye.side), eye.apex_distance_mm(), eye.profile->min_radius_mm(), eye.profile->max_radius_mm(),
+                report.eyes[e].globe_azimuthal_spread_mm, worst_outside);
+    EXPECT_LE(worst_outside, 1e-4f);
+    EXPECT_GT(eye.apex_distance_mm(), eye.radius_mm + 2.f);  // the corneal bulge (17.9 vs 15.2 mm)
+    EXPECT_NEAR(eye.profile->radius_mm.back(), eye.radius_mm, 0.15f);  // the posterior pole is on the fitted sphere
+    EXPECT_LT(eye.surface_relief_mm(), 3.5f);
   }
 }

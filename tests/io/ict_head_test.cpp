@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cstdio>
 
 #include "palpebra/geometry/sphere_fit.hpp"
 #include "palpebra/head/eyeball_detection.hpp"
@@ -72,10 +73,36 @@ TEST_F(IctHead, DetectsBothEyeballsAtTheKitsEyeballRanges) {
   const Eyeball& right = (*eyes)[1];
   EXPECT_EQ(left.side, Side::left);
   EXPECT_EQ(right.side, Side::right);
-  // README: eyeball left 21451-23020, right 23021-24590 (sclera + iris shells).
-  const SphereFit l = fit_range(21451, 23020), r = fit_range(23021, 24590);
+  // The reference centre: a sphere fit to the posterior sclera, computed here
+  // from the kit's part names (detection never sees them). The eye turns about
+  // the centre of its scleral sphere, behind the corneal bulge; a fit to the
+  // whole eyeball (README: left 21451-23020, right 23021-24590, sclera + iris)
+  // is pulled 1.2-1.6 mm toward the cornea, so the sclera vertices behind the
+  // plane through that whole fit's centre, normal to the direction of the iris
+  // shell's centroid, are fitted.
+  auto posterior_sclera_fit = [&](const char* sclera_part, const char* iris_part, uint32_t first, uint32_t last) {
+    const SphereFit whole = fit_range(first, last);
+    Vec3 iris_centroid = Vec3::Zero();
+    const auto iris = mesh->vertices_of_part(static_cast<uint16_t>(mesh->find_part(iris_part)));
+    for (uint32_t v : iris) iris_centroid += mesh->positions[v];
+    iris_centroid /= float(iris.size());
+    const Vec3 axis = (iris_centroid - whole.centre).normalized();
+    std::vector<Vec3> back;
+    for (uint32_t v : mesh->vertices_of_part(static_cast<uint16_t>(mesh->find_part(sclera_part))))
+      if ((mesh->positions[v] - whole.centre).dot(axis) < 0) back.push_back(mesh->positions[v]);
+    const SphereFit f = fit_sphere(back);
+    std::printf("[ICT %s] whole eyeball fit r %.2f mm (rms %.2f); posterior sclera r %.2f mm (rms %.2f), %.2f mm behind it\n",
+                sclera_part, whole.radius, whole.rms_residual, f.radius, f.rms_residual,
+                -(f.centre - whole.centre).dot(axis));
+    return f;
+  };
+  const SphereFit l = posterior_sclera_fit("M_ScleraLeft", "M_IrisLeft", 21451, 23020);
+  const SphereFit r = posterior_sclera_fit("M_ScleraRight", "M_IrisRight", 23021, 24590);
+  EXPECT_LT(l.rms_residual, 0.2f);  // the posterior sclera is a sphere
   EXPECT_LT((left.centre - l.centre).norm(), 0.5f);
   EXPECT_LT((right.centre - r.centre).norm(), 0.5f);
+  EXPECT_NEAR(left.radius_mm, l.radius, 0.3f);
+  EXPECT_NEAR(right.radius_mm, r.radius, 0.3f);
   EXPECT_GT(left.centre.x(), 0.0f);  // +X is the head's own left
   EXPECT_NEAR((left.centre - right.centre).norm(), 62.3f, 4.0f);  // interpupillary distance ~ 60 mm
   // Exactly the kit's eyeball vertices move with each globe (not the tear film,

@@ -1,9 +1,13 @@
 // The eyelid engine on a real scanned head (ICT-FaceKit, auto-rigged): the
 // methods are built from the rig alone, so the thesis calibration, the globe
 // clearance of the palpebra method and full blinks hold on a head palpebra was
-// not designed around. Skips when ../shared is absent.
+// not designed around. The globe is the auto-rig's measured one (a radial
+// profile containing the scan's sclera and iris shells, turned with the eye),
+// so "the lids never enter the eye" (issue #7) is checked against the scan's
+// own eyeball. Skips when ../shared is absent.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cstdio>
 #include <filesystem>
 
@@ -45,12 +49,13 @@ TEST(LidsOnScannedHead, ThesisCalibrationClearanceAndBlinkHoldOnIct) {
   if (!std::filesystem::exists(kIct)) GTEST_SKIP() << "ICT-FaceKit head not found at " << kIct << " (../shared absent)";
   const Head* h = ict_head();
   ASSERT_NE(h, nullptr);
-  const auto clearance = clearance_vertices(h->mesh, h->rig.eyes[0]);
+  const std::array<std::vector<uint32_t>, 2> clearances = {clearance_vertices(h->mesh, h->rig.eyes[0]),
+                                                           clearance_vertices(h->mesh, h->rig.eyes[1])};
   Mesh out = h->mesh;
-  auto measure = [&](const EyelidEngine& e, const LidState& s) {
+  auto measure = [&](const EyelidEngine& e, const LidState& s, int eye = 0) {
     out.positions = h->mesh.positions;
     e.pose(s, out);
-    return measure_eye(h->mesh, out, h->rig.eyes[0], s.gaze.eye[0], clearance);
+    return measure_eye(h->mesh, out, h->rig.eyes[eye], s.gaze.eye[eye], clearances[eye]);
   };
   for (LidMethod m : {LidMethod::waters_linear, LidMethod::eye_muscle, LidMethod::palpebra}) {
     auto e = EyelidEngine::create(*h, m);
@@ -63,29 +68,34 @@ TEST(LidsOnScannedHead, ThesisCalibrationClearanceAndBlinkHoldOnIct) {
     for (int pitch = -30; pitch <= 30; pitch += 10)
       EXPECT_LE(measure(*e, state_of(0, pitch, 1)).aperture_mm, 0.3) << lid_method_name(m) << " pitch " << pitch;
     double worst = 1e9, worst_vs_rest = 1e9;
-    const EyeRig& eye = h->rig.eyes[0];
+    double at_yaw = 0, at_pitch = 0, at_blink = 0;
+    for (int side = 0; side < 2; ++side)
     for (int yaw = -40; yaw <= 40; yaw += 10)
       for (int pitch = -40; pitch <= 40; pitch += 10)
         for (double blink : {0.0, 0.5, 1.0}) {
+          const EyeRig& eye = h->rig.eyes[side];
           const LidState s = state_of(yaw, pitch, blink);
-          worst = std::min(worst, measure(*e, s).min_clearance_mm);
-          // Per vertex: never deeper in the globe than it rests (and out of it where it rests outside).
-          const Vec3 g = eye_gaze_direction(eye.eyeball, s.gaze.eye[0]);
-          for (uint32_t v : clearance) {
+          const double c = measure(*e, s, side).min_clearance_mm;
+          if (c < worst) worst = c, at_yaw = yaw, at_pitch = pitch, at_blink = blink;
+          // Per vertex: never deeper in the globe than it rests.
+          const Vec3 g = eye_gaze_direction(eye.eyeball, s.gaze.eye[side]);
+          for (uint32_t v : clearances[side]) {
             const double now = eyeball_signed_distance(eye.eyeball, g, out.positions[v]);
             const double rest = eyeball_signed_distance(eye.eyeball, eye.eyeball.primary_direction, h->mesh.positions[v]);
             worst_vs_rest = std::min(worst_vs_rest, now - std::min(0.0, rest));
           }
         }
-    // ICT's lids already lie inside the auto-rig's fitted eyeball model at rest
-    // in places; the palpebra method keeps that rest depth and never goes deeper.
-    const double at_rest = measure_eye(h->mesh, h->mesh, h->rig.eyes[0], EyeAngles{}, clearance).min_clearance_mm;
-    std::printf("[ICT, %s] min clearance over the gaze grid: %+.3f mm (rest mesh: %+.3f mm)\n", lid_method_name(m),
-                worst, at_rest);
+    // The scan's own lids and socket lining rest partly inside its globe (the
+    // measured one); the palpebra method puts them on it (lid_globe_contact.cpp).
+    const double at_rest = std::min(measure_eye(h->mesh, h->mesh, h->rig.eyes[0], EyeAngles{}, clearances[0]).min_clearance_mm,
+                                    measure_eye(h->mesh, h->mesh, h->rig.eyes[1], EyeAngles{}, clearances[1]).min_clearance_mm);
+    std::printf("[ICT, %s] min clearance over yaw, pitch ±40° x blink 0, 0.5, 1, both eyes: %+.3f mm at yaw %+.0f "
+                "pitch %+.0f blink %.1f (rest mesh: %+.3f mm)\n",
+                lid_method_name(m), worst, at_yaw, at_pitch, at_blink, at_rest);
     std::printf("[ICT, %s] worst per-vertex depth beyond its rest depth: %+.3f mm\n", lid_method_name(m), worst_vs_rest);
     if (m == LidMethod::palpebra) {
-      EXPECT_GE(worst, std::min(0.0, at_rest) - 1e-3);
-      EXPECT_GE(worst_vs_rest, -0.05);
+      EXPECT_GE(worst, 0.0) << "yaw " << at_yaw << " pitch " << at_pitch << " blink " << at_blink;
+      EXPECT_GE(worst_vs_rest, 0.0);
     }
   }
 }

@@ -9,6 +9,8 @@
 //       "centre_mm": [x, y, z], "radius_mm": r,
 //       "cornea_radius_mm": rc, "cornea_diameter_mm": d,
 //       "primary_direction": [x, y, z], "up": [x, y, z],
+//       "optical_axis": [x, y, z],                       // optional
+//       "globe_profile_mm": [65 radii],                  // optional: measured surface
 //       "eyeball_vertices": [...],
 //       "upper_margin": [...], "lower_margin": [...],   // medial canthus -> lateral
 //       "upper_crease": [...],                           // optional

@@ -1,0 +1,34 @@
+// palpebra/head/iris_aperture.hpp: where a globe's iris points, and its pupil.
+//
+// The iris's front: the eyeball's iris-kind triangles (PartKind::iris) that lie
+// within 1 mm of the outermost iris vertex (distance from eye.centre) and face
+// outward. It is an annulus about the iris's axis (a disc, a cone, or the front
+// of a scan's whole inner iris globe), so its area-weighted mean direction from
+// the centre is that axis. Its inner edge is the pupil: per 24 sectors around
+// the axis the innermost front vertex; the pupil radius is their median. A front
+// reaching within 0.3 mm of the axis has no aperture (the pupil is painted or a
+// separate part). Works on the mesh as given, posed or at rest: nothing depends
+// on the eye's rotation. ICT-FaceKit: the whole-globe iris's front is an
+// annulus 1.36-7.5 mm about an axis 2.3° from the iris globe's centroid.
+// The pupil radius is that of a whole inner iris globe's aperture; an iris that
+// is itself a disc or cone (built-in head) has its outer rim as the front, so
+// pupil_radius_mm is then not its pupil (take the pupil part), while the axis
+// still is its axis.
+#pragma once
+
+#include "palpebra/eyes/eyeball.hpp"
+#include "palpebra/geometry/mesh.hpp"
+
+namespace palpebra {
+
+struct IrisAperture {
+  bool found = false;        // the eye has an outward-facing iris front
+  Vec3 axis = Vec3::UnitZ();  // unit, from eye.centre through the iris's centre
+  float pupil_radius_mm = 0;  // the front's inner edge about the axis; 0 without an aperture
+  float front_radius_mm = 0;  // its outer edge
+};
+
+// Measures eye's iris among mesh triangles whose three vertices are eye.vertices.
+IrisAperture measure_iris_aperture(const Mesh& mesh, const Eyeball& eye);
+
+}  // namespace palpebra
