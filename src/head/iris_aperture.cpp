@@ -46,7 +46,7 @@ IrisAperture measure_iris_aperture(const Mesh& mesh, const Eyeball& eye) {
   x.normalize();
   const Vec3 y = out.axis.cross(x);
   constexpr int kSectors = 24;
-  std::array<float, kSectors> inner;
+  std::array<float, kSectors> inner, inner_along{};
   inner.fill(-1.f);
   for (uint32_t v : front) {
     const Vec3 q = mesh.positions[v] - eye.centre;
@@ -55,11 +55,13 @@ IrisAperture measure_iris_aperture(const Mesh& mesh, const Eyeball& eye) {
     out.front_radius_mm = std::max(out.front_radius_mm, rho);
     const double phi = std::atan2(double(perp.dot(y)), double(perp.dot(x)));
     const int s = std::clamp(int((phi + kPi) / (2 * kPi) * kSectors), 0, kSectors - 1);
-    if (inner[size_t(s)] < 0 || rho < inner[size_t(s)]) inner[size_t(s)] = rho;
+    if (inner[size_t(s)] < 0 || rho < inner[size_t(s)]) inner[size_t(s)] = rho, inner_along[size_t(s)] = q.dot(out.axis);
   }
   std::vector<float> seen;
-  for (float r : inner)
-    if (r >= 0) seen.push_back(r);
+  float along = 0;
+  for (int s = 0; s < kSectors; ++s)
+    if (inner[size_t(s)] >= 0) seen.push_back(inner[size_t(s)]), along += inner_along[size_t(s)];
+  out.pupil_depth_mm = along / float(seen.size());
   std::nth_element(seen.begin(), seen.begin() + seen.size() / 2, seen.end());
   const float pupil = seen[seen.size() / 2];
   out.pupil_radius_mm = pupil > 0.3f ? pupil : 0.f;

@@ -174,6 +174,12 @@ struct Renderer::Impl {
   std::array<GLsizei, 2> interior_first{}, interior_count{};
   std::array<GLint, 2> interior_base{};
   std::array<float, 2> interior_radius{};
+  // A black disc closing a whole-globe iris's own pupil hole (eye-local, +Z the
+  // iris axis), the size of the drawn pupil, so the scan's hole never shows
+  // beside it nor the globe's inside through it.
+  std::array<GLsizei, 2> plug_first{}, plug_count{};
+  std::array<GLint, 2> plug_base{};
+  std::array<float, 2> plug_depth{}, plug_radius{};
 
   GLint loc(GLuint program, const char* name) const { return glGetUniformLocation(program, name); }
 
@@ -201,7 +207,19 @@ struct Renderer::Impl {
 };
 
 namespace {
-// Draws the dark globe interiors with `program` (which has u_model).
+// Eye-local frame to head frame: +Z along the eye's current axis, +Y its up.
+Eigen::Matrix4f eye_model(const EyeShade& es) {
+  Eigen::Matrix4f model = Eigen::Matrix4f::Identity();
+  const Vec3 x = es.up.cross(es.axis).normalized(), y = es.axis.cross(x).normalized();
+  model.block<3, 1>(0, 0) = x;
+  model.block<3, 1>(0, 1) = y;
+  model.block<3, 1>(0, 2) = es.axis;
+  model.block<3, 1>(0, 3) = es.centre;
+  return model;
+}
+
+// Draws the dark globe interiors, and the plugs of whole-globe irises' pupil
+// holes, with `program` (which has u_model).
 void draw_interiors(Renderer::Impl& m, GLuint program) {
   glBindVertexArray(m.cap_vao);
   for (int e = 0; e < 2; ++e) {
@@ -212,6 +230,16 @@ void draw_interiors(Renderer::Impl& m, GLuint program) {
     glUniformMatrix4fv(glGetUniformLocation(program, "u_model"), 1, GL_FALSE, model.data());
     glDrawElementsBaseVertex(GL_TRIANGLES, m.interior_count[e], GL_UNSIGNED_INT,
                              reinterpret_cast<void*>(size_t(m.interior_first[e]) * 4), m.interior_base[e]);
+  }
+  for (int e = 0; e < 2; ++e) {
+    if (m.plug_count[e] == 0) continue;
+    Eigen::Matrix4f model = eye_model(m.eyes[e]);
+    model.block<3, 1>(0, 0) *= m.plug_radius[e];
+    model.block<3, 1>(0, 1) *= m.plug_radius[e];
+    model.block<3, 1>(0, 3) += m.plug_depth[e] * m.eyes[e].axis;
+    glUniformMatrix4fv(glGetUniformLocation(program, "u_model"), 1, GL_FALSE, model.data());
+    glDrawElementsBaseVertex(GL_TRIANGLES, m.plug_count[e], GL_UNSIGNED_INT,
+                             reinterpret_cast<void*>(size_t(m.plug_first[e]) * 4), m.plug_base[e]);
   }
   glBindVertexArray(m.vao);
 }
@@ -396,7 +424,12 @@ Result<void> Renderer::set_mesh(const Mesh& input, const HeadRig& rig) {
     // of its front, measured on the mesh as given (posed or not), and its pupil
     // is the aperture in that front (iris_aperture.hpp), so the drawn pupil
     // covers the scan's own pupil hole however the eye is turned.
-    const bool whole_globe_iris = !(count > 0 && sum.norm() / float(count) > 0.3f * s.radius);
+    // (It wraps around the centre: the mean unit direction to its vertices is
+    // short, as eyeball_detection.hpp tells a whole shell.)
+    Vec3 wrap = Vec3::Zero();
+    for (uint32_t v : iris) wrap += (mesh->positions[v] - s.centre).normalized();
+    const bool whole_globe_iris =
+        !iris.empty() ? wrap.norm() < 0.5f * float(iris.size()) : !(count > 0 && sum.norm() / float(count) > 0.3f * s.radius);
     IrisAperture aperture;
     if (whole_globe_iris && !iris.empty()) aperture = measure_iris_aperture(*mesh, rig.eyes[e].eyeball);
     const Vec3 axis = !whole_globe_iris ? Vec3(sum.normalized()) : aperture.found ? aperture.axis : s.axis;
@@ -416,9 +449,13 @@ Result<void> Renderer::set_mesh(const Mesh& input, const HeadRig& rig) {
     // An iris part wider than 0.7 globe radii is a whole textured inner globe:
     // keep the limbus from the rig for its iris.
     if (float r = radius(iris); r > 1.f && r < 0.7f * s.radius) s.iris_radius = r;
+    m.plug_radius[e] = 0;
     if (float r = radius(pupil); r > 0.3f) s.pupil_radius = r;
-    else if (aperture.pupil_radius_mm > 0.3f) s.pupil_radius = std::round(aperture.pupil_radius_mm * 100) / 100;
-    else s.pupil_radius = 0.29f * s.iris_radius;  // iris parts that carry the pupil in a texture
+    else if (aperture.pupil_radius_mm > 0.3f) {
+      s.pupil_radius = std::round(aperture.pupil_radius_mm * 100) / 100;
+      m.plug_radius[e] = s.pupil_radius + 0.05f;
+      m.plug_depth[e] = std::round(aperture.pupil_depth_mm * 100) / 100 + 0.02f;
+    } else s.pupil_radius = 0.29f * s.iris_radius;  // iris parts that carry the pupil in a texture
   }
   // Lashes: thin geometric strands are drawn as they are; wide cards (scanned
   // heads texture their lashes onto strips) get procedural strands.
@@ -495,6 +532,20 @@ Result<void> Renderer::set_mesh(const Mesh& input, const HeadRig& rig) {
         cap_indices.insert(cap_indices.end(), {a, d, d + 1, a, d + 1, a + 1});
       }
     m.interior_count[e] = GLsizei(cap_indices.size()) - m.interior_first[e];
+    // The pupil plug: a unit disc at z = 0 facing +Z, scaled and placed per frame.
+    m.plug_base[e] = GLint(cap_data.size() / kFloatsPerVertex);
+    m.plug_first[e] = GLsizei(cap_indices.size());
+    m.plug_count[e] = 0;
+    if (m.plug_radius[e] <= 0) continue;
+    const int plug_segs = 48;
+    cap_data.insert(cap_data.end(), {0.f, 0.f, 0.f, 0.f, 0.f, 1.f, 0.5f, 0.5f});
+    for (int j = 0; j < plug_segs; ++j) {
+      const float ph = 2 * float(kPi) * float(j) / plug_segs;
+      cap_data.insert(cap_data.end(), {std::cos(ph), std::sin(ph), 0.f, 0.f, 0.f, 1.f, 0.f, 0.f});
+    }
+    for (int j = 0; j < plug_segs; ++j)
+      cap_indices.insert(cap_indices.end(), {0u, uint32_t(1 + j), uint32_t(1 + (j + 1) % plug_segs)});
+    m.plug_count[e] = GLsizei(cap_indices.size()) - m.plug_first[e];
   }
   (void)caps_end;
   glBindVertexArray(m.cap_vao);

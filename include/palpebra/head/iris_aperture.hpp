@@ -25,6 +25,7 @@ struct IrisAperture {
   bool found = false;        // the eye has an outward-facing iris front
   Vec3 axis = Vec3::UnitZ();  // unit, from eye.centre through the iris's centre
   float pupil_radius_mm = 0;  // the front's inner edge about the axis; 0 without an aperture
+  float pupil_depth_mm = 0;   // that edge's mean distance from the centre along the axis
   float front_radius_mm = 0;  // its outer edge
 };
 
