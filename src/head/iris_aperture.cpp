@@ -40,31 +40,49 @@ IrisAperture measure_iris_aperture(const Mesh& mesh, const Eyeball& eye) {
   if (front.empty() || sum.norm() < 1e-6f) return out;
   out.found = true;
   out.axis = sum.normalized();
-  // Inner and outer edges about the axis, per sector.
-  Vec3 x = eye.up.cross(out.axis);
-  if (x.norm() < 1e-4f) x = Vec3::UnitX().cross(out.axis);
-  x.normalize();
-  const Vec3 y = out.axis.cross(x);
+  // Inner and outer edges about the axis, per sector; where the front has an
+  // aperture, the axis is moved to its centre (the mean of the sectors'
+  // innermost vertices) and the edges measured again.
   constexpr int kSectors = 24;
-  std::array<float, kSectors> inner, inner_along{};
-  inner.fill(-1.f);
-  for (uint32_t v : front) {
-    const Vec3 q = mesh.positions[v] - eye.centre;
-    const Vec3 perp = q - q.dot(out.axis) * out.axis;
-    const float rho = perp.norm();
-    out.front_radius_mm = std::max(out.front_radius_mm, rho);
-    const double phi = std::atan2(double(perp.dot(y)), double(perp.dot(x)));
-    const int s = std::clamp(int((phi + kPi) / (2 * kPi) * kSectors), 0, kSectors - 1);
-    if (inner[size_t(s)] < 0 || rho < inner[size_t(s)]) inner[size_t(s)] = rho, inner_along[size_t(s)] = q.dot(out.axis);
+  for (int pass = 0; pass < 4; ++pass) {
+    Vec3 x = eye.up.cross(out.axis);
+    if (x.norm() < 1e-4f) x = Vec3::UnitX().cross(out.axis);
+    x.normalize();
+    const Vec3 y = out.axis.cross(x);
+    std::array<float, kSectors> inner;
+    std::array<Vec3, kSectors> inner_at;
+    inner.fill(-1.f);
+    out.front_radius_mm = 0;
+    for (uint32_t v : front) {
+      const Vec3 q = mesh.positions[v] - eye.centre;
+      const Vec3 perp = q - q.dot(out.axis) * out.axis;
+      const float rho = perp.norm();
+      out.front_radius_mm = std::max(out.front_radius_mm, rho);
+      const double phi = std::atan2(double(perp.dot(y)), double(perp.dot(x)));
+      const int s = std::clamp(int((phi + kPi) / (2 * kPi) * kSectors), 0, kSectors - 1);
+      if (inner[size_t(s)] < 0 || rho < inner[size_t(s)]) inner[size_t(s)] = rho, inner_at[size_t(s)] = q;
+    }
+    std::vector<float> seen;
+    for (int s = 0; s < kSectors; ++s)
+      if (inner[size_t(s)] >= 0) seen.push_back(inner[size_t(s)]);
+    std::nth_element(seen.begin(), seen.begin() + seen.size() / 2, seen.end());
+    const float pupil = seen[seen.size() / 2];
+    out.pupil_radius_mm = pupil > 0.3f ? pupil : 0.f;
+    // The rim: sectors whose innermost vertex is on the edge (a sector the
+    // edge's vertices miss holds a vertex further out).
+    Vec3 edge = Vec3::Zero();
+    float along = 0;
+    int rim = 0;
+    for (int s = 0; s < kSectors; ++s)
+      if (inner[size_t(s)] >= 0 && inner[size_t(s)] <= 1.5f * pupil) {
+        edge += inner_at[size_t(s)];
+        along += inner_at[size_t(s)].dot(out.axis);
+        ++rim;
+      }
+    out.pupil_depth_mm = along / float(std::max(rim, 1));
+    if (out.pupil_radius_mm <= 0 || 4 * rim < 3 * kSectors || pass == 3) break;
+    out.axis = (edge / float(rim)).normalized();
   }
-  std::vector<float> seen;
-  float along = 0;
-  for (int s = 0; s < kSectors; ++s)
-    if (inner[size_t(s)] >= 0) seen.push_back(inner[size_t(s)]), along += inner_along[size_t(s)];
-  out.pupil_depth_mm = along / float(seen.size());
-  std::nth_element(seen.begin(), seen.begin() + seen.size() / 2, seen.end());
-  const float pupil = seen[seen.size() / 2];
-  out.pupil_radius_mm = pupil > 0.3f ? pupil : 0.f;
   return out;
 }
 

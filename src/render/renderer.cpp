@@ -453,8 +453,10 @@ Result<void> Renderer::set_mesh(const Mesh& input, const HeadRig& rig) {
     if (float r = radius(pupil); r > 0.3f) s.pupil_radius = r;
     else if (aperture.pupil_radius_mm > 0.3f) {
       s.pupil_radius = std::round(aperture.pupil_radius_mm * 100) / 100;
-      m.plug_radius[e] = s.pupil_radius + 0.05f;
-      m.plug_depth[e] = std::round(aperture.pupil_depth_mm * 100) / 100 + 0.02f;
+      // Just behind the hole's rim and a little wider than it: the iris's front
+      // hides the plug's edge, and rays through the hole at any angle meet it.
+      m.plug_radius[e] = s.pupil_radius + 0.3f;
+      m.plug_depth[e] = std::round(aperture.pupil_depth_mm * 100) / 100 - 0.05f;
     } else s.pupil_radius = 0.29f * s.iris_radius;  // iris parts that carry the pupil in a texture
   }
   // Lashes: thin geometric strands are drawn as they are; wide cards (scanned
@@ -785,9 +787,11 @@ Image Renderer::render_mask(const Camera& camera) {
     glUniformMatrix4fv(m.loc(kp, "u_model"), 1, GL_FALSE, identity.data());
     std::array<Vec3, 2> centre{m.eyes[0].centre, m.eyes[1].centre}, axis{m.eyes[0].axis, m.eyes[1].axis};
     std::array<float, 2> iris_r{m.eyes[0].iris_radius, m.eyes[1].iris_radius};
+    std::array<float, 2> pupil_r{m.eyes[0].pupil_radius, m.eyes[1].pupil_radius};
     glUniform3fv(m.loc(kp, "u_eye_centre"), 2, centre[0].data());
     glUniform3fv(m.loc(kp, "u_eye_axis"), 2, axis[0].data());
     glUniform1fv(m.loc(kp, "u_iris_radius"), 2, iris_r.data());
+    glUniform1fv(m.loc(kp, "u_pupil_radius"), 2, pupil_r.data());
     const GLint label = m.loc(m.mask_program, "u_label");
     glBindVertexArray(m.vao);
     for (const PartDraw& d : m.parts) {

@@ -290,6 +290,7 @@ uniform int u_label;
 uniform vec3 u_eye_centre[2];
 uniform vec3 u_eye_axis[2];
 uniform float u_iris_radius[2];
+uniform float u_pupil_radius[2];
 void main() {
   if (u_label == 2) {  // sclera: see-through over the iris, as in the shaded pass
     vec3 p = v_position;
@@ -304,7 +305,9 @@ void main() {
     int e = distance(p, u_eye_centre[0]) <= distance(p, u_eye_centre[1]) ? 0 : 1;
     vec3 rel = p - u_eye_centre[e];
     float along = dot(rel, u_eye_axis[e]);
-    if (along <= 0.0 || length(rel - along * u_eye_axis[e]) > u_iris_radius[e]) label = 2;
+    float rho = length(rel - along * u_eye_axis[e]);
+    if (along <= 0.0 || rho > u_iris_radius[e]) label = 2;
+    else if (rho < u_pupil_radius[e]) label = 4;  // the drawn pupil, as in the shaded pass
   }
   o_colour = vec4(float(label) / 255.0, 0.0, 0.0, 1.0);
 }

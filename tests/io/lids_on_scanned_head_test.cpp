@@ -57,9 +57,10 @@ TEST(LidsOnScannedHead, ThesisCalibrationClearanceAndBlinkHoldOnIct) {
     e.pose(s, out);
     return measure_eye(h->mesh, out, h->rig.eyes[eye], s.gaze.eye[eye], clearances[eye]);
   };
-  for (LidMethod m : {LidMethod::waters_linear, LidMethod::eye_muscle, LidMethod::palpebra}) {
+  for (LidMethod m : {LidMethod::eyeball_only, LidMethod::waters_linear, LidMethod::eye_muscle, LidMethod::palpebra}) {
     auto e = EyelidEngine::create(*h, m);
     ASSERT_TRUE(e.ok()) << lid_method_name(m) << ": " << e.error().message;
+    if (m != LidMethod::eyeball_only)  // its lids do not follow the gaze
     for (const CalibrationRow& row : thesis_targets().rows) {
       const EyeMeasurement me = measure(*e, state_of(0, row.pitch_deg, 0));
       EXPECT_NEAR(me.upper_lid_mm, row.upper_mm, 0.05) << lid_method_name(m);

@@ -4,12 +4,14 @@
 // within 1 mm of the outermost iris vertex (distance from eye.centre) and face
 // outward. It is an annulus about the iris's axis (a disc, a cone, or the front
 // of a scan's whole inner iris globe), so its area-weighted mean direction from
-// the centre is that axis. Its inner edge is the pupil: per 24 sectors around
-// the axis the innermost front vertex; the pupil radius is their median. A front
-// reaching within 0.3 mm of the axis has no aperture (the pupil is painted or a
-// separate part). Works on the mesh as given, posed or at rest: nothing depends
+// the centre is near that axis. Its inner edge is the pupil: per 24 sectors
+// around the axis the innermost front vertex; the pupil radius is their median.
+// Where there is such an aperture, the axis is then moved to its centre (the
+// mean of the innermost vertices within 1.5 pupil radii: the rim), three times. A front reaching within
+// 0.3 mm of the axis has no aperture (the pupil is painted or a separate part). Works on the mesh as given, posed or at rest: nothing depends
 // on the eye's rotation. ICT-FaceKit: the whole-globe iris's front is an
-// annulus 1.36-7.5 mm about an axis 2.3° from the iris globe's centroid.
+// annulus from a 1.36 mm pupil hole out to 7.5 mm, about an axis 2° from the
+// iris globe's centroid.
 // The pupil radius is that of a whole inner iris globe's aperture; an iris that
 // is itself a disc or cone (built-in head) has its outer rim as the front, so
 // pupil_radius_mm is then not its pupil (take the pupil part), while the axis

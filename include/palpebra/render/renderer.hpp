@@ -19,6 +19,11 @@
 // line of sight; a black pupil; a clear cornea with Fresnel reflection and a
 // highlight, drawn last and blended; soft shadow of the upper lid on the globe
 // (from the upper and lower margins given by the rig). Output is deterministic.
+// A scan's iris that is a whole inner globe (ICT-FaceKit) takes its axis and
+// pupil from the aperture in its front (head/iris_aperture.hpp), measured on
+// the mesh as given; a black disc, turned with the eye, closes that aperture so
+// the drawn pupil and the scan's own pupil hole are one, at any gaze. The mask
+// labels the drawn pupil pupil.
 #pragma once
 
 #include <array>
