@@ -70,7 +70,7 @@ Result<HeadRig> auto_rig(const Mesh& mesh, RigReport* report) {
   for (int i = 0; i < 2; ++i) rig.eyes[i].eyeball = (*eyes)[i];
   RigReport r;
   // Primary position looks straight ahead of the head, not along each globe's
-  // optical axis (scans often have eyes turned out a few degrees: ICT's 9.7°).
+  // optical axis (scans often have eyes turned out a few degrees: ICT's 6.9°).
   // The head's frame comes from the eyes: +X from the right eye to the left,
   // forward from the mean of the detected lines of sight, up = forward × X.
   {

@@ -24,6 +24,19 @@ IrisAperture measure_iris_aperture(const Mesh& mesh, const Eyeball& eye) {
     iris.push_back(f);
     for (uint32_t v : t) r_max = std::max(r_max, (mesh.positions[v] - eye.centre).norm());
   }
+  // Only an iris that is a whole inner globe: it wraps around the centre (the
+  // mean unit direction to its vertices is short, as for a shell in
+  // eyeball_detection.hpp). A disc or cone iris has its centroid on its axis.
+  {
+    Vec3 wrap = Vec3::Zero();
+    size_t n = 0;
+    for (size_t f : iris)
+      for (uint32_t v : mesh.triangles[f]) {
+        const Vec3 q = mesh.positions[v] - eye.centre;
+        if (q.norm() > 0) wrap += q.normalized(), ++n;
+      }
+    if (n == 0 || wrap.norm() >= 0.5f * float(n)) return out;
+  }
   // The front: outward-facing triangles within 1 mm of the outermost iris vertex.
   Vec3 sum = Vec3::Zero();
   std::vector<uint32_t> front;

@@ -31,7 +31,8 @@ Vec3 unit_at(double theta_deg, double phi_deg) {
 // rings, and a 13° fan around the posterior pole, so its flat triangles lie up
 // to 12 mm · (1 − cos 6.5°) ≈ 0.08 mm inside the sphere; at the limbus crease
 // the profile's 2° sampling adds up to 0.1 mm. The measured profile lies
-// outside the exact model only where it interpolates across that crease.
+// outside the exact model by at most 0.01 mm (the raise that keeps every
+// vertex within it), 0.02 mm where it interpolates across that crease.
 TEST(GlobeProfileMeasurement, BuiltinGlobeReproducesSphereAndCorneaWithinTessellation) {
   for (const EyeRig& eye : builtin().rig.eyes) {
     const Eyeball& truth = eye.eyeball;
@@ -53,7 +54,7 @@ TEST(GlobeProfileMeasurement, BuiltinGlobeReproducesSphereAndCorneaWithinTessell
           const double err = b.radius_along(d) - a.radius_along(d);
           const bool crease = std::abs(theta - limbus_deg) < 3;
           EXPECT_LE(std::abs(err), crease ? 0.1 : 0.08) << "theta " << theta << " phi " << phi;
-          EXPECT_LE(err, crease ? 0.02 : 1e-3) << "theta " << theta;
+          EXPECT_LE(err, crease ? 0.02 : 0.01) << "theta " << theta;  // raised to hold every vertex
           worst = std::max(worst, std::abs(err));
         }
     }
@@ -117,7 +118,7 @@ TEST(GlobeProfileMeasurement, ProfileContainsAShellThatIsNotAxisymmetric) {
     const Vec3 q = p - e.centre;
     EXPECT_LE(q.norm(), s.radius_along(q.normalized()) + 0.02f);
   }
-  EXPECT_LE(e.profile->max_radius_mm(), 13.f + 1e-3f);
+  EXPECT_LE(e.profile->max_radius_mm(), 13.f + 0.01f);
   EXPECT_NEAR(e.profile->radius_mm.front(), 12.f, 1e-3f);  // the poles are 12 mm out
 }
 

@@ -68,6 +68,32 @@ TEST(LidsOnScannedHead, ThesisCalibrationClearanceAndBlinkHoldOnIct) {
     }
     for (int pitch = -30; pitch <= 30; pitch += 10)
       EXPECT_LE(measure(*e, state_of(0, pitch, 1)).aperture_mm, 0.3) << lid_method_name(m) << " pitch " << pitch;
+    // The lashes follow the lid margin: at a full blink looking up each bound
+    // vertex moves as the margin does where it is rooted, between its margin
+    // vertex and that vertex's neighbours on the margin (it follows the nearest
+    // point of the margin polyline), while the upper margin travels about 10 mm.
+    {
+      (void)measure(*e, state_of(0, 20, 1));
+      double worst = 0, margin_travel = 0;
+      auto moved = [&](uint32_t v) { return Vec3(out.positions[v] - h->mesh.positions[v]); };
+      for (const EyeRig& eye : h->rig.eyes)
+        for (auto [v, root] : eye.attached) {
+          const Vec3 dv = moved(v), dr = moved(root);
+          float spread = 0;
+          for (const auto* margin : {&eye.upper_margin, &eye.lower_margin})
+            for (size_t k = 0; k < margin->size(); ++k)
+              if ((*margin)[k] == root)
+                for (size_t n : {k - 1, k + 1})
+                  if (n < margin->size()) spread = std::max(spread, (moved((*margin)[n]) - dr).norm());
+          worst = std::max(worst, double((dv - dr).norm() - spread));
+          margin_travel = std::max(margin_travel, double(dr.norm()));
+        }
+      std::printf("[ICT, %s] blink 1 at +20°: lashes off their margin's motion by at most %+.3f mm beyond the "
+                  "spread between neighbouring margin vertices (margin moves up to %.1f mm)\n",
+                  lid_method_name(m), worst, margin_travel);
+      if (m != LidMethod::eyeball_only) EXPECT_GT(margin_travel, 3.0) << lid_method_name(m);
+      EXPECT_LE(worst, 1e-3) << lid_method_name(m);
+    }
     double worst = 1e9, worst_vs_rest = 1e9;
     double at_yaw = 0, at_pitch = 0, at_blink = 0;
     for (int side = 0; side < 2; ++side)

@@ -58,8 +58,8 @@ struct Eyeball {
   Vec3 up = Vec3::UnitY();             // the eye's up in primary position, orthogonal to it
   // Where the globe's own iris points in primary position (unit). Scanned eyes
   // are often modelled turned out a few degrees from the line of sight (ICT-
-  // FaceKit: 9.7°); the renderer draws the iris along this axis, turned with the
-  // eye. Equal to primary_direction for the built-in head.
+  // FaceKit: 6.9°, through its pupil hole); the renderer draws the iris along
+  // this axis, turned with the eye. Equal to primary_direction for the built-in head.
   Vec3 optical_axis = Vec3::UnitZ();
   std::vector<uint32_t> vertices;      // mesh vertices that move rigidly with the globe
   // The measured surface about centre and optical_axis (scanned heads, from the

@@ -1,5 +1,9 @@
-// palpebra/head/iris_aperture.hpp: where a globe's iris points, and its pupil.
+// palpebra/head/iris_aperture.hpp: where a scan's whole-globe iris points, and its pupil.
 //
+// For an iris that is a whole inner globe (the iris-kind triangles wrap around
+// the eye's centre: the mean unit direction to their vertices is shorter than
+// 0.5), whose centroid says nothing of where it points. A disc or cone iris
+// (built-in head) is not measured: found is false, and its centroid is its axis.
 // The iris's front: the eyeball's iris-kind triangles (PartKind::iris) that lie
 // within 1 mm of the outermost iris vertex (distance from eye.centre) and face
 // outward. It is an annulus about the iris's axis (a disc, a cone, or the front
@@ -12,10 +16,6 @@
 // on the eye's rotation. ICT-FaceKit: the whole-globe iris's front is an
 // annulus from a 1.36 mm pupil hole out to 7.5 mm, about an axis 2° from the
 // iris globe's centroid.
-// The pupil radius is that of a whole inner iris globe's aperture; an iris that
-// is itself a disc or cone (built-in head) has its outer rim as the front, so
-// pupil_radius_mm is then not its pupil (take the pupil part), while the axis
-// still is its axis.
 #pragma once
 
 #include "palpebra/eyes/eyeball.hpp"
@@ -24,7 +24,7 @@
 namespace palpebra {
 
 struct IrisAperture {
-  bool found = false;        // the eye has an outward-facing iris front
+  bool found = false;        // the eye's iris is a whole inner globe with an outward-facing front
   Vec3 axis = Vec3::UnitZ();  // unit, from eye.centre through the iris's centre
   float pupil_radius_mm = 0;  // the front's inner edge about the axis; 0 without an aperture
   float pupil_depth_mm = 0;   // that edge's mean distance from the centre along the axis
