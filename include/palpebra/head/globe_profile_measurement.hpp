@@ -20,7 +20,7 @@ namespace palpebra {
 
 // How far the globe's surface departs from being axisymmetric about the
 // optical axis: per profile sample, the largest minus the smallest radius over
-// its azimuths (mm). 0 for a globe of revolution, up to 0.7 mm for ICT-FaceKit.
+// its azimuths (mm). 0 for a globe of revolution, up to 0.8 mm for ICT-FaceKit.
 struct GlobeProfileMeasurement {
   GlobeProfile profile;
   float max_azimuthal_spread_mm = 0;  // over all samples
