@@ -121,6 +121,12 @@ inline float arc_arm(const EyeLids& lids, size_t i) {
   return r > off ? (r - off) / r : 1.f;
 }
 
+// The radial clearance a lid vertex keeps over the turned globe in the contact
+// stage: its rest clearance, and at least contact (1 µm). Skin the head itself
+// puts inside the globe at rest is put on it (lid_globe_contact.cpp).
+constexpr float kContactMm = 1e-3f;
+inline float contact_keep_mm(float rest_clearance_mm) { return std::max(rest_clearance_mm, kContactMm); }
+
 struct EngineData {
   LidMethod method = LidMethod::palpebra;
   std::array<EyeLids, 2> eyes;

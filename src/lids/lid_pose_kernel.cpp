@@ -33,7 +33,6 @@ namespace palpebra::detail {
 namespace {
 
 constexpr size_t kChunk = 256;
-constexpr float kContactMm = 1e-3f;  // as lid_globe_contact.cpp
 
 template <class T>
 std::vector<float> per_entry(size_t n, T f) {
@@ -240,10 +239,7 @@ void build_lid_kernel(const Mesh& rest, LidMethod method, EyeLids& L) {
     K.la[k] = L.lower_slot[i].a, K.lb[k] = L.lower_slot[i].b, K.lt[k] = L.lower_slot[i].t;
   }
   K.contact = per([&](size_t i) { return L.contact_weight[i]; });
-  K.keep = per([&](size_t i) {
-    const float c0 = R.rest_clearance_mm[i];
-    return c0 > -kContactMm ? std::max(c0, kContactMm) : c0;
-  });
+  K.keep = per([&](size_t i) { return contact_keep_mm(R.rest_clearance_mm[i]); });
   std::vector<int32_t> entry_of(n);
   for (size_t k = 0; k < n; ++k) entry_of[order[k]] = int32_t(k);
   for (uint32_t v : L.margin_vertices) {
