@@ -12,6 +12,7 @@ endif()
 option(PALPEBRA_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(PALPEBRA_BUILD_VIEWER "Build the GLFW + Dear ImGui viewer" ON)
 option(PALPEBRA_BUILD_BENCH "Build the Google Benchmark suite" ON)
+option(PALPEBRA_BUILD_FUZZ "Build the libFuzzer targets (clang; the `fuzz` preset)" OFF)
 
 include(GNUInstallDirs)
 include(cmake/palpebra_warnings.cmake)
@@ -51,6 +52,9 @@ if(PALPEBRA_BUILD_TESTS)
 endif()
 if(PALPEBRA_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(PALPEBRA_BUILD_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 # --- install: library, headers, CLI and a CMake package config

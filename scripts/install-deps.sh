@@ -17,6 +17,8 @@ packages=(
   fonts-dejavu-core
   # tests, benchmarks, video, plots
   libgtest-dev libgmock-dev libbenchmark-dev libtbb-dev
+  # fuzzing (scripts/fuzz.sh): clang with libFuzzer and the sanitizer runtimes
+  clang libclang-rt-14-dev
   ffmpeg xvfb xauth gnuplot-nox
   # glTF validator (npm)
   nodejs

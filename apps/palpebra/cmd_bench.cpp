@@ -24,6 +24,7 @@
 #include "palpebra/io/atomic_file.hpp"
 #include "palpebra/io/mesh_file.hpp"
 #include "palpebra/render/renderer.hpp"
+#include "soak_jitter.hpp"
 
 namespace palpebra::cli {
 
@@ -226,6 +227,12 @@ int run_bench(const BenchOptions& o) {
     crowd_rate.push_back(double(crowd_heads) * crowd_frames / crowd->run(crowd_frames, o.threads));
   const double crowd_hfps = median(crowd_rate);
 
+  // --- soak/jitter: one long session, every frame timed (soak_jitter.hpp)
+  const long long jitter_frames = quick ? 600 : 6000;
+  log("soak jitter: " + std::to_string(jitter_frames) + " frames of behaviour + pose, each timed");
+  Result<SoakJitter> jitter = measure_soak_jitter(main_head.head, main_head.engine(LidMethod::palpebra), jitter_frames, 3);
+  if (!jitter) notes.push_back("soak jitter skipped: " + jitter.error().message);
+
   // --- ratios and targets
   nlohmann::ordered_json by_head = nlohmann::ordered_json::object();
   std::map<std::string, std::map<std::string, double>> ratio;
@@ -247,6 +254,7 @@ int run_bench(const BenchOptions& o) {
   targets.push_back({"naive-waters / palpebra", ratio_head, ratio[ratio_head]["naive_waters_vs_palpebra"], 100});
   targets.push_back({"crowd head-frames/s (" + std::to_string(o.threads) + " threads)", "builtin", crowd_hfps, 1e5});
   targets.push_back({"behaviour engine x real time", "builtin", behaviour_x, 1e5});
+  if (jitter) targets.push_back({"soak frame max / median", main_head.name, jitter->max_over_median(), 10, true});
   if (ratio_head != "ict") notes.push_back("the dense and naive targets are for the ICT head; shown on the built-in head");
 
   // --- table
@@ -271,6 +279,9 @@ int run_bench(const BenchOptions& o) {
   if (auto_rig_ms >= 0) std::printf("auto-rig (ict): %.1f ms\n", auto_rig_ms);
   if (export_s >= 0)
     std::printf("export: a %.0f s clip at 60 fps simulated and written as .glb in %.1f s\n", export_clip_s, export_s);
+  if (jitter)
+    std::printf("soak jitter: %lld frames of behaviour + pose: median %.0f ns, p99 %.0f ns, max %.0f ns (max/median %.2f)\n",
+                jitter->frames, jitter->median_ns, jitter->p99_ns, jitter->max_ns, jitter->max_over_median());
   std::printf("\nratios (same run):\n");
   for (const auto& [head, r] : ratio)
     std::printf("  %-12s palpebra/memcpy %.2f   dense/palpebra %.2f   naive-waters/palpebra %.1f\n", head.c_str(),
@@ -311,6 +322,10 @@ int run_bench(const BenchOptions& o) {
     j["crowd"] = {{"head", main_head.name}, {"heads", crowd_heads}, {"frames", crowd_frames},
                   {"threads", o.threads}, {"head_frames_per_s", crowd_hfps}};
     j["behaviour"] = {{"realtime_x", behaviour_x}};
+    if (jitter)
+      j["soak_jitter"] = {{"head", main_head.name}, {"frames", jitter->frames}, {"median_ns", jitter->median_ns},
+                          {"p99_ns", jitter->p99_ns}, {"max_ns", jitter->max_ns},
+                          {"max_over_median", jitter->max_over_median()}};
     if (auto_rig_ms >= 0) j["auto_rig"] = {{"head", "ict"}, {"ms", auto_rig_ms}};
     if (export_s >= 0)
       j["export"] = {{"head", heads.front()->name}, {"clip_s", export_clip_s}, {"fps", 60}, {"wall_s", export_s}};

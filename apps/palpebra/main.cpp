@@ -1,8 +1,12 @@
 // palpebra: eyelids that follow the eyes. Entry point of the command line.
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
+#include <string>
+#include <vector>
 
 #include "commands.hpp"
+#include "palpebra/io/load_limits.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"palpebra: gaze in, living eyes out. Eyeballs and eyelids animated together."};
@@ -18,11 +22,32 @@ int main(int argc, char** argv) {
   palpebra::cli::add_demo_command(app, run);
   palpebra::cli::add_evaluate_command(app, run);
   palpebra::cli::add_bench_command(app, run);
+  // Loader limits (docs/limits.md): PALPEBRA_LIMITS, then --limit, which every
+  // command accepts (fallthrough lets it follow the subcommand's name).
+  std::vector<std::string> limit_settings;
+  app.add_option("--limit", limit_settings,
+                 "raise or lower a loader limit, NAME=VALUE (" + palpebra::io::load_limit_names() +
+                     "; e.g. vertices=5e6, file_bytes=2Gi); also PALPEBRA_LIMITS=NAME=VALUE,...")
+      ->type_name("NAME=VALUE");
+  app.fallthrough();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   }
+  palpebra::io::LoadLimits limits = palpebra::io::default_load_limits();
+  if (const char* env = std::getenv("PALPEBRA_LIMITS")) {
+    if (auto ok = palpebra::io::apply_limit_settings(limits, env); !ok) {
+      std::fprintf(stderr, "palpebra: error: PALPEBRA_LIMITS: %s\n", ok.error().message.c_str());
+      return 2;
+    }
+  }
+  for (const std::string& setting : limit_settings)
+    if (auto ok = palpebra::io::apply_limit_settings(limits, setting); !ok) {
+      std::fprintf(stderr, "palpebra: error: --limit: %s\n", ok.error().message.c_str());
+      return 2;
+    }
+  palpebra::io::set_default_load_limits(limits);
   try {
     return run ? run() : 0;
   } catch (const std::exception& e) {

@@ -3,7 +3,6 @@
 // formats accept exactly the same fields and report errors the same way.
 #include "palpebra/io/behaviour_spec_file.hpp"
 
-#include <fstream>
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -11,9 +10,14 @@
 #include <sstream>
 #include <toml++/toml.h>
 
+#include "nesting_depth.hpp"
+#include "read_file.hpp"
+
 namespace palpebra::io {
 
 namespace {
+
+struct Member;  // a table's key and value (a struct, not std::pair, so Value may hold them while incomplete)
 
 struct Value {
   enum class Type { table, array, number, boolean, string, other } type = Type::other;
@@ -23,20 +27,32 @@ struct Value {
   bool boolean = false;
   std::string string;
   std::vector<Value> array;
-  std::vector<std::pair<std::string, Value>> table;
+  std::vector<Member> table;
   int line = 0;  // 0 when unknown (JSON)
 };
 
+struct Member {
+  std::string key;
+  Value value;
+};
+
+// Past the nesting_depth limit (toml++ bounds arrays and inline tables, not
+// dotted table headers such as [a.b.c.d...]).
+struct TooDeep {
+  int line = 0;
+};
+
 // ---- TOML -> Value
-Value from_toml(const toml::node& n) {
+Value from_toml(const toml::node& n, size_t depth, size_t max_depth) {
   Value v;
   v.line = static_cast<int>(n.source().begin.line);
+  if (depth > max_depth) throw TooDeep{v.line};
   if (const toml::table* t = n.as_table()) {
     v.type = Value::Type::table;
-    for (const auto& [k, child] : *t) v.table.emplace_back(std::string(k.str()), from_toml(child));
+    for (const auto& [k, child] : *t) v.table.push_back(Member{std::string(k.str()), from_toml(child, depth + 1, max_depth)});
   } else if (const toml::array* a = n.as_array()) {
     v.type = Value::Type::array;
-    for (const toml::node& child : *a) v.array.push_back(from_toml(child));
+    for (const toml::node& child : *a) v.array.push_back(from_toml(child, depth + 1, max_depth));
   } else if (const auto* i = n.as_integer()) {
     v.type = Value::Type::number;
     v.number = static_cast<double>(i->get());
@@ -60,7 +76,7 @@ Value from_json(const nlohmann::json& j) {
   Value v;
   if (j.is_object()) {
     v.type = Value::Type::table;
-    for (auto it = j.begin(); it != j.end(); ++it) v.table.emplace_back(it.key(), from_json(it.value()));
+    for (auto it = j.begin(); it != j.end(); ++it) v.table.push_back(Member{it.key(), from_json(it.value())});
   } else if (j.is_array()) {
     v.type = Value::Type::array;
     for (const auto& c : j) v.array.push_back(from_json(c));
@@ -347,20 +363,31 @@ Result<BehaviourSpec> finish(const Value& root, const std::string& name) {
 
 }  // namespace
 
-Result<BehaviourSpec> parse_behaviour_spec_toml(std::string_view text, const std::string& name) {
+Result<BehaviourSpec> parse_behaviour_spec_toml(std::string_view text, const std::string& name, const LoadLimits& limits) {
+  if (text.size() > limits.max_file_bytes)
+    return Error{name + ": " + over_limit("the text has " + std::to_string(text.size()) + " bytes", "file_bytes",
+                                          limits.max_file_bytes)};
   Value root;
   try {
     const toml::table t = toml::parse(text, std::string_view(name));
-    root = from_toml(t);
+    root = from_toml(t, 0, limits.max_nesting_depth);
   } catch (const toml::parse_error& e) {
     std::ostringstream m;
     m << name << ":" << e.source().begin.line << ": " << e.description();
     return Error{m.str()};
+  } catch (const TooDeep& d) {
+    return Error{name + ":" + std::to_string(d.line) + ": " +
+                 over_limit("tables/arrays nest more than " + std::to_string(limits.max_nesting_depth) + " deep",
+                            "nesting_depth", limits.max_nesting_depth)};
   }
   return finish(root, name);
 }
 
-Result<BehaviourSpec> parse_behaviour_spec_json(std::string_view text, const std::string& name) {
+Result<BehaviourSpec> parse_behaviour_spec_json(std::string_view text, const std::string& name, const LoadLimits& limits) {
+  if (text.size() > limits.max_file_bytes)
+    return Error{name + ": " + over_limit("the text has " + std::to_string(text.size()) + " bytes", "file_bytes",
+                                          limits.max_file_bytes)};
+  if (auto r = detail::check_nesting_depth(text, name, limits.max_nesting_depth); !r) return r.error();
   Value root;
   try {
     root = from_json(nlohmann::json::parse(text));
@@ -370,16 +397,15 @@ Result<BehaviourSpec> parse_behaviour_spec_json(std::string_view text, const std
   return finish(root, name);
 }
 
-Result<BehaviourSpec> load_behaviour_spec(const std::filesystem::path& path) {
+Result<BehaviourSpec> load_behaviour_spec(const std::filesystem::path& path, const LoadLimits& limits) {
   const std::string name = path.string();
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Error{name + ": cannot open the file for reading"};
-  std::ostringstream ss;
-  ss << in.rdbuf();
   const std::string ext = path.extension().string();
-  if (ext == ".toml") return parse_behaviour_spec_toml(ss.str(), name);
-  if (ext == ".json") return parse_behaviour_spec_json(ss.str(), name);
-  return Error{name + ": unknown behaviour spec format '" + ext + "' (expected .toml or .json)"};
+  if (ext != ".toml" && ext != ".json")
+    return Error{name + ": unknown behaviour spec format '" + ext + "' (expected .toml or .json)"};
+  Result<std::string> text = detail::read_file_bytes(path, limits.max_file_bytes);
+  if (!text) return text.error();
+  if (ext == ".toml") return parse_behaviour_spec_toml(*text, name, limits);
+  return parse_behaviour_spec_json(*text, name, limits);
 }
 
 }  // namespace palpebra::io

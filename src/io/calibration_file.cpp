@@ -2,12 +2,12 @@
 #include "palpebra/io/calibration_file.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "csv_table.hpp"
+#include "nesting_depth.hpp"
 #include "palpebra/io/atomic_file.hpp"
+#include "read_file.hpp"
 
 namespace palpebra::io {
 
@@ -35,7 +35,30 @@ std::vector<double> numbers(const json& j, const std::string& field) {
 
 double number(const json& j, const char* key, const std::string& field) {
   if (!j.contains(key) || !j[key].is_number()) throw Failure(field + "." + key + ": expected a number");
-  return j[key].get<double>();
+  const double v = j[key].get<double>();
+  if (!std::isfinite(v)) throw Failure(field + "." + key + ": expected a finite number");
+  return v;
+}
+
+// Bounds that keep eq. 3.10's interpolation and extrapolation finite: angles
+// are eye rotations, contractions are muscle units (mm for the methods
+// palpebra calibrates, tens at most), rows are distinct angles.
+constexpr double kMaxContraction = 1000, kMinPitchStepDeg = 1e-6;
+void check_table_bounds(const ContractionTable& t, const std::string& field) {
+  for (double k : {t.k_min, t.k_max})
+    if (std::abs(k) > kMaxContraction)
+      throw Failure(field + ": k_min and k_max: expected numbers within ±" + std::to_string(int(kMaxContraction)) +
+                    ", got " + std::to_string(k));
+  for (size_t i = 0; i < t.pitch_deg.size(); ++i) {
+    const std::string row = "[" + std::to_string(i) + "]";
+    if (std::abs(t.pitch_deg[i]) > 90)
+      throw Failure(field + ".pitch_deg" + row + ": expected an eye angle within ±90°, got " + std::to_string(t.pitch_deg[i]));
+    if (i < t.contraction.size() && std::abs(t.contraction[i]) > kMaxContraction)
+      throw Failure(field + ".contraction" + row + ": expected a contraction within ±" +
+                    std::to_string(int(kMaxContraction)) + ", got " + std::to_string(t.contraction[i]));
+    if (i > 0 && t.pitch_deg[i] - t.pitch_deg[i - 1] < kMinPitchStepDeg)
+      throw Failure(field + ".pitch_deg" + row + ": expected angles increasing by at least 1e-6° from row to row");
+  }
 }
 
 ContractionTable table_from(const json& j, const std::string& field) {
@@ -48,6 +71,7 @@ ContractionTable table_from(const json& j, const std::string& field) {
   t.contraction = numbers(j.value("contraction", json()), field + ".contraction");
   if (j.contains("residual_mm")) t.residual_mm = numbers(j["residual_mm"], field + ".residual_mm");
   if (std::string e = validate_contraction_table(t); !e.empty()) throw Failure(field + ": " + e);
+  check_table_bounds(t, field);
   return t;
 }
 
@@ -73,13 +97,19 @@ Result<void> write_calibration_json(const std::filesystem::path& path, const Cal
   return write_bytes_atomically(path, j.dump(1) + "\n");
 }
 
-Result<Calibration> read_calibration_json(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) return Error{path.string() + ": cannot open the calibration file"};
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const json j = json::parse(ss.str(), nullptr, false);
-  if (j.is_discarded()) return Error{path.string() + ": not valid JSON (expected a calibration from `palpebra calibrate --out`)"};
+Result<Calibration> read_calibration_json(const std::filesystem::path& path, const LoadLimits& limits) {
+  Result<std::string> text = detail::read_file_bytes(path, limits.max_file_bytes);
+  if (!text) return text.error();
+  return parse_calibration_json(*text, path.string(), limits);
+}
+
+Result<Calibration> parse_calibration_json(std::string_view text, const std::string& name, const LoadLimits& limits) {
+  if (text.size() > limits.max_file_bytes)
+    return Error{name + ": " + over_limit("the text has " + std::to_string(text.size()) + " bytes", "file_bytes",
+                                          limits.max_file_bytes)};
+  if (auto r = detail::check_nesting_depth(text, name, limits.max_nesting_depth); !r) return r.error();
+  const json j = json::parse(text, nullptr, false);
+  if (j.is_discarded()) return Error{name + ": not valid JSON (expected a calibration from `palpebra calibrate --out`)"};
   try {
     if (!j.is_object() || j.value("format", "") != "palpebra-calibration")
       throw Failure("format: expected \"palpebra-calibration\"");
@@ -117,14 +147,21 @@ Result<Calibration> read_calibration_json(const std::filesystem::path& path) {
     if (std::string e = validate_calibration(c); !e.empty()) throw Failure(e);
     return c;
   } catch (const Failure& f) {
-    return Error{path.string() + ": " + f.what()};
+    return Error{name + ": " + f.what()};
   } catch (const json::exception& e) {
-    return Error{path.string() + ": " + e.what()};
+    return Error{name + ": " + e.what()};
   }
 }
 
-Result<CalibrationTargets> read_calibration_targets_csv(const std::filesystem::path& path) {
-  Result<csv::Table> t = csv::read(path.string(), size_t(16) << 20);
+Result<CalibrationTargets> read_calibration_targets_csv(const std::filesystem::path& path, const LoadLimits& limits) {
+  Result<std::string> text = detail::read_file_bytes(path, limits.max_file_bytes);
+  if (!text) return text.error();
+  return parse_calibration_targets_csv(path.string(), std::move(*text), limits);
+}
+
+Result<CalibrationTargets> parse_calibration_targets_csv(const std::string& name, std::string text, const LoadLimits& limits) {
+  const std::filesystem::path path(name);
+  Result<csv::Table> t = csv::parse(name, std::move(text), limits.max_csv_rows, limits.max_file_bytes);
   if (!t) return t.error();
   const std::vector<std::string_view> want = {"pitch_deg", "upper_mm", "lower_mm"};
   if (t->header != want)

@@ -1,7 +1,9 @@
 #include "csv_table.hpp"
 
-#include <fstream>
 #include <sstream>
+
+#include "palpebra/io/load_limits.hpp"
+#include "read_file.hpp"
 
 namespace palpebra::io::csv {
 
@@ -24,7 +26,9 @@ std::vector<std::string_view> split(std::string_view line) {
 }
 }  // namespace
 
-Result<Table> parse(std::string name, std::string text) {
+Result<Table> parse(std::string name, std::string text, size_t max_rows, size_t max_bytes) {
+  if (text.size() > max_bytes)
+    return Error{name + ": " + over_limit("the text has " + std::to_string(text.size()) + " bytes", "file_bytes", max_bytes)};
   Table t;
   t.name = std::move(name);
   t.text = std::move(text);
@@ -44,26 +48,19 @@ Result<Table> parse(std::string name, std::string text) {
       t.header_line = line_no;
       continue;
     }
+    if (t.rows.size() >= max_rows)
+      return Error{t.name + ":" + std::to_string(line_no) + ": " +
+                   over_limit("more than " + std::to_string(max_rows) + " data rows", "csv_rows", max_rows)};
     t.rows.push_back(Row{line_no, split(trimmed)});
   }
   if (t.header.empty()) return Error{t.name + ": empty file: expected a header line and data rows"};
   return t;
 }
 
-Result<Table> read(const std::string& path, size_t max_bytes) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Error{path + ": cannot open the file (does it exist and is it readable?)"};
-  in.seekg(0, std::ios::end);
-  const std::streamoff size = in.tellg();
-  if (size < 0) return Error{path + ": cannot read the file"};
-  if (static_cast<size_t>(size) > max_bytes)
-    return Error{path + ": the file is " + std::to_string(size) + " bytes, over the limit of " +
-                 std::to_string(max_bytes) + " bytes"};
-  in.seekg(0);
-  std::string text(static_cast<size_t>(size), '\0');
-  in.read(text.data(), size);
-  if (!in) return Error{path + ": read error"};
-  return parse(path, std::move(text));
+Result<Table> read(const std::string& path, size_t max_rows, size_t max_bytes) {
+  Result<std::string> text = detail::read_file_bytes(path, max_bytes);
+  if (!text) return text.error();
+  return parse(path, std::move(*text), max_rows, max_bytes);
 }
 
 std::string where(const Table& t, const Row& r, size_t column) {

@@ -26,11 +26,13 @@ struct Table {
 };
 
 // Splits `text` into header and rows. Lines that are empty or start with '#'
-// are skipped. Cells are trimmed of spaces and a trailing '\r'.
-Result<Table> parse(std::string name, std::string text);
+// are skipped. Cells are trimmed of spaces and a trailing '\r'. Past `max_rows`
+// data rows (or `max_bytes` of text) it stops with the csv_rows (file_bytes)
+// limit's message.
+Result<Table> parse(std::string name, std::string text, size_t max_rows, size_t max_bytes);
 
 // Reads a whole file (refusing files over max_bytes) and parses it.
-Result<Table> read(const std::string& path, size_t max_bytes = size_t(512) << 20);
+Result<Table> read(const std::string& path, size_t max_rows, size_t max_bytes);
 
 // "file:12: column 3 (pitch_deg): " prefix for messages about a cell.
 std::string where(const Table& t, const Row& r, size_t column);

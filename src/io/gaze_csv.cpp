@@ -8,7 +8,7 @@
 namespace palpebra::io {
 
 namespace {
-Result<GazeRecording> from_table(const csv::Table& t, const CsvLimits& limits) {
+Result<GazeRecording> from_table(const csv::Table& t) {
   auto col = [&](std::string_view name) -> int {
     auto it = std::find(t.header.begin(), t.header.end(), name);
     return it == t.header.end() ? -1 : int(it - t.header.begin());
@@ -24,9 +24,6 @@ Result<GazeRecording> from_table(const csv::Table& t, const CsvLimits& limits) {
         int(i) != c_blink)
       return Error{head + "unknown column '" + std::string(t.header[i]) +
                    "': expected t_s,yaw_deg,pitch_deg[,yaw_r_deg,pitch_r_deg][,blink]"};
-  if (t.rows.size() > limits.max_rows)
-    return Error{t.name + ": " + std::to_string(t.rows.size()) + " rows, over the limit of " +
-                 std::to_string(limits.max_rows) + " (raise CsvLimits::max_rows)"};
   if (t.rows.empty()) return Error{t.name + ": no data rows after the header"};
   GazeRecording rec;
   rec.has_blink = c_blink >= 0;
@@ -70,16 +67,15 @@ Result<GazeRecording> from_table(const csv::Table& t, const CsvLimits& limits) {
 }  // namespace
 
 Result<GazeRecording> parse_gaze_csv(const std::string& name, std::string text, const CsvLimits& limits) {
-  if (text.size() > limits.max_bytes) return Error{name + ": over the size limit (raise CsvLimits::max_bytes)"};
-  Result<csv::Table> t = csv::parse(name, std::move(text));
+  Result<csv::Table> t = csv::parse(name, std::move(text), limits.max_rows, limits.max_bytes);
   if (!t) return t.error();
-  return from_table(*t, limits);
+  return from_table(*t);
 }
 
 Result<GazeRecording> read_gaze_csv(const std::filesystem::path& path, const CsvLimits& limits) {
-  Result<csv::Table> t = csv::read(path.string(), limits.max_bytes);
+  Result<csv::Table> t = csv::read(path.string(), limits.max_rows, limits.max_bytes);
   if (!t) return t.error();
-  return from_table(*t, limits);
+  return from_table(*t);
 }
 
 }  // namespace palpebra::io

@@ -14,6 +14,7 @@
 #include <tuple>
 
 #include "palpebra/io/gltf.hpp"
+#include "nesting_depth.hpp"
 #include "read_file.hpp"
 
 namespace palpebra::io {
@@ -62,7 +63,9 @@ std::string uri_problem(const std::string& uri) {
 // Checks, in the raw JSON before tinygltf reads it: buffers[].uri and images[].uri
 // stay inside the folder, and the references of primitives, accessors and buffer
 // views point at existing objects.
-Result<void> precheck_json(const std::string& json_text, const std::string& name) {
+Result<void> precheck_json(const std::string& json_text, const std::string& name, const std::filesystem::path& base_dir,
+                           const LoadLimits& limits) {
+  if (auto r = detail::check_nesting_depth(json_text, name, limits.max_nesting_depth); !r) return r;
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(json_text);
@@ -84,6 +87,15 @@ Result<void> precheck_json(const std::string& json_text, const std::string& name
       if (std::string why = uri_problem(uri); !why.empty())
         return Error{name + ": " + field + ": " + quote(uri, 80) + " " + why +
                      ", expected a relative path inside the file's folder or a data: URI"};
+      // An external buffer is a file too: the same size limit applies before tinygltf reads it.
+      if (uri.rfind("data:", 0) != 0) {
+        std::error_code ec;
+        const auto size = std::filesystem::file_size(base_dir / uri, ec);
+        if (!ec && size > limits.max_file_bytes)
+          return Error{name + ": " + field + ": " +
+                       over_limit(quote(uri, 80) + " has " + std::to_string(size) + " bytes", "file_bytes",
+                                  limits.max_file_bytes)};
+      }
     }
   }
   // References tinygltf would refuse without naming the field: check them here.
@@ -133,8 +145,8 @@ bool ignore_images(tinygltf::Image*, const int, std::string*, std::string*, int,
 
 class GltfReader {
  public:
-  GltfReader(const tinygltf::Model& model, const std::string& name, double scale)
-      : m_(model), name_(name), scale_(scale) {}
+  GltfReader(const tinygltf::Model& model, const std::string& name, double scale, const LoadLimits& limits)
+      : m_(model), name_(name), scale_(scale), limits_(limits) {}
 
   Result<Mesh> run() {
     try {
@@ -205,8 +217,9 @@ class GltfReader {
     if (node < 0 || node >= static_cast<int>(m_.nodes.size()))
       fail(from, "node " + std::to_string(node) + " is out of range, expected < " + std::to_string(m_.nodes.size()));
     if (depth > 256 || on_path_.count(node)) fail(field + ".children", "the node hierarchy has a cycle, expected a tree");
-    if (++visits_ > 100000)  // a DAG that reuses children can blow up exponentially
-      fail(field + ".children", "more than 100000 node instances, expected a smaller scene graph");
+    if (++visits_ > limits_.max_gltf_nodes)  // a DAG that reuses children can blow up exponentially
+      fail(field + ".children", over_limit("more than " + std::to_string(limits_.max_gltf_nodes) + " node instances",
+                                           "gltf_nodes", limits_.max_gltf_nodes));
     on_path_.insert(node);
     const tinygltf::Node& n = m_.nodes[node];
     const Mat4 world = parent * local_matrix(n, field);
@@ -429,6 +442,9 @@ class GltfReader {
       } else {
         auto positions = read_floats<3>(pos, afield + "POSITION", false);
         count = positions.size();
+        if (mesh_.positions.size() + count > limits_.max_vertices)
+          fail(afield + "POSITION", over_limit(std::to_string(mesh_.positions.size() + count) + " vertices in all",
+                                               "vertices", limits_.max_vertices));
         if (mesh_.positions.size() + count > std::numeric_limits<uint32_t>::max() / 2)
           fail(afield + "POSITION", "too many vertices in all, expected fewer than 2^31");
         base = static_cast<uint32_t>(mesh_.positions.size());
@@ -472,6 +488,10 @@ class GltfReader {
       if (idx.size() % 3 != 0)
         fail(prim.indices >= 0 ? field + ".indices" : afield + "POSITION",
              label + std::to_string(idx.size()) + " vertices, expected a multiple of 3 (TRIANGLES)");
+      if (mesh_.triangles.size() + idx.size() / 3 > limits_.max_triangles)
+        fail(prim.indices >= 0 ? field + ".indices" : afield + "POSITION",
+             over_limit(std::to_string(mesh_.triangles.size() + idx.size() / 3) + " triangles in all", "triangles",
+                        limits_.max_triangles));
       const uint16_t part = part_for(prim, mesh, mesh_index, field);
       const bool mirrored = world.block<3, 3>(0, 0).determinant() < 0;  // keep outward winding
       for (size_t i = 0; i + 2 < idx.size(); i += 3) {
@@ -503,6 +523,7 @@ class GltfReader {
   const tinygltf::Model& m_;
   const std::string& name_;
   double scale_;
+  LoadLimits limits_;
   std::string scene_field_;
   std::set<int> on_path_;
   size_t visits_ = 0;
@@ -517,6 +538,9 @@ class GltfReader {
 
 Result<Mesh> parse_gltf(std::string_view bytes, const std::string& name, const std::filesystem::path& base_dir,
                         const MeshLoadOptions& options) {
+  if (bytes.size() > options.limits.max_file_bytes)
+    return Error{name + ": " + over_limit("the file has " + std::to_string(bytes.size()) + " bytes", "file_bytes",
+                                          options.limits.max_file_bytes)};
   if (bytes.size() > std::numeric_limits<unsigned int>::max())
     return Error{name + ": the file is larger than 4 GiB, expected a smaller glTF"};
   const bool binary = bytes.size() >= 4 && bytes.substr(0, 4) == "glTF";
@@ -525,6 +549,9 @@ Result<Mesh> parse_gltf(std::string_view bytes, const std::string& name, const s
     if (bytes.size() < 20) return Error{name + ": truncated GLB header (" + std::to_string(bytes.size()) + " bytes), expected at least 20"};
     const uint32_t version = read_u32(bytes, 4), length = read_u32(bytes, 8);
     if (version != 2) return Error{name + ": GLB version " + std::to_string(version) + ", expected 2"};
+    if (length < 20)
+      return Error{name + ": GLB header says the file has " + std::to_string(length) +
+                   " bytes, expected at least 20 (a header and a JSON chunk)"};
     if (length > bytes.size())
       return Error{name + ": GLB header says " + std::to_string(length) + " bytes but the file has " +
                    std::to_string(bytes.size()) + ", expected a complete file"};
@@ -540,7 +567,7 @@ Result<Mesh> parse_gltf(std::string_view bytes, const std::string& name, const s
     const size_t bom = bytes.substr(0, 3) == "\xEF\xBB\xBF" ? 3 : 0;
     json_text.assign(bytes.data() + bom, bytes.size() - bom);
   }
-  if (auto r = precheck_json(json_text, name); !r) return r.error();
+  if (auto r = precheck_json(json_text, name, base_dir, options.limits); !r) return r.error();
 
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(&ignore_images, nullptr);
@@ -564,11 +591,11 @@ Result<Mesh> parse_gltf(std::string_view bytes, const std::string& name, const s
     return Error{name + ": not a valid glTF 2.0 file: " + (err.empty() ? std::string("tinygltf refused it") : err)};
   }
   const double scale = millimetres_per(options.units.value_or(Units::m));
-  return GltfReader(model, name, scale).run();
+  return GltfReader(model, name, scale, options.limits).run();
 }
 
 Result<Mesh> load_gltf(const std::filesystem::path& path, const MeshLoadOptions& options) {
-  auto bytes = detail::read_file_bytes(path);
+  auto bytes = detail::read_file_bytes(path, options.limits.max_file_bytes);
   if (!bytes) return bytes.error();
   std::string ext = path.extension().string();
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));

@@ -51,6 +51,9 @@ Result<double> parse_timecode(std::string_view tc, double fps, const std::string
                    " is not a non-negative number (expected HH:MM:SS:FF[.fff])"};
     start = colon + 1;
   }
+  if (parts[0] > 1e6)
+    return Error{where + "timecode '" + std::string(tc) + "': " + std::to_string(parts[0]) +
+                 " hours, expected a capture of at most 10^6 hours"};
   if (parts[1] >= 60 || parts[2] >= 60 || parts[3] >= fps + 1)
     return Error{where + "timecode '" + std::string(tc) + "': minutes/seconds must be < 60 and frames < fps"};
   return parts[0] * 3600 + parts[1] * 60 + parts[2] + parts[3] / fps;
@@ -68,7 +71,7 @@ std::string make_timecode(double t_s, double fps) {
   return buf;
 }
 
-Result<LiveLinkCapture> from_table(const csv::Table& t, double fps, const CsvLimits& limits) {
+Result<LiveLinkCapture> from_table(const csv::Table& t, double fps) {
   if (!(fps > 0 && std::isfinite(fps))) return Error{t.name + ": the frame rate must be a positive number"};
   const std::string head = t.name + ":" + std::to_string(t.header_line) + ": header: ";
   if (t.header.empty() || t.header[0] != "Timecode")
@@ -78,9 +81,6 @@ Result<LiveLinkCapture> from_table(const csv::Table& t, double fps, const CsvLim
   for (const char* needed : {"EyeBlinkLeft", "EyeBlinkRight", "LeftEyeYaw", "LeftEyePitch", "RightEyeYaw", "RightEyePitch"})
     if (std::find(t.header.begin(), t.header.end(), needed) == t.header.end())
       return Error{head + "missing column '" + std::string(needed) + "'"};
-  if (t.rows.size() > limits.max_rows)
-    return Error{t.name + ": " + std::to_string(t.rows.size()) + " rows, over the limit of " +
-                 std::to_string(limits.max_rows) + " (raise CsvLimits::max_rows)"};
   if (t.rows.empty()) return Error{t.name + ": no frames after the header"};
   LiveLinkCapture cap;
   cap.fps = fps;
@@ -118,16 +118,15 @@ float clamp01(double x) { return float(std::clamp(x, 0.0, 1.0)); }
 }  // namespace
 
 Result<LiveLinkCapture> parse_livelink_csv(const std::string& name, std::string text, double fps, const CsvLimits& limits) {
-  if (text.size() > limits.max_bytes) return Error{name + ": over the size limit (raise CsvLimits::max_bytes)"};
-  Result<csv::Table> t = csv::parse(name, std::move(text));
+  Result<csv::Table> t = csv::parse(name, std::move(text), limits.max_rows, limits.max_bytes);
   if (!t) return t.error();
-  return from_table(*t, fps, limits);
+  return from_table(*t, fps);
 }
 
 Result<LiveLinkCapture> read_livelink_csv(const std::filesystem::path& path, double fps, const CsvLimits& limits) {
-  Result<csv::Table> t = csv::read(path.string(), limits.max_bytes);
+  Result<csv::Table> t = csv::read(path.string(), limits.max_rows, limits.max_bytes);
   if (!t) return t.error();
-  return from_table(*t, fps, limits);
+  return from_table(*t, fps);
 }
 
 std::array<float, 4> eye_look_weights(Side side, const EyeAngles& a) {

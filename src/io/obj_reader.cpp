@@ -61,10 +61,14 @@ std::string binary_reason(std::string_view text) {
 
 class ObjParser {
  public:
-  ObjParser(std::string_view text, const std::string& name, double scale) : text_(text), name_(name), scale_(scale) {}
+  ObjParser(std::string_view text, const std::string& name, double scale, const LoadLimits& limits)
+      : text_(text), name_(name), scale_(scale), limits_(limits) {}
 
   Result<Mesh> run() {
     try {
+      if (text_.size() > limits_.max_file_bytes)
+        return Error{name_ + ": " + over_limit("the text has " + std::to_string(text_.size()) + " bytes", "file_bytes",
+                                               limits_.max_file_bytes)};
       if (std::string why = binary_reason(text_); !why.empty())
         return Error{name_ + ": does not look like an OBJ file: " + why + ", expected text lines such as 'v x y z' and 'f a b c'"};
       size_t pos = 0;
@@ -143,6 +147,8 @@ class ObjParser {
     if (key == "v") {
       double c[3];
       numbers(toks, "v", 3, 3, c);
+      if (positions_.size() >= limits_.max_vertices)
+        fail(over_limit(std::to_string(positions_.size() + 1) + " vertices", "vertices", limits_.max_vertices));
       if (positions_.size() >= std::numeric_limits<uint32_t>::max() - 1) fail("too many vertices, expected fewer than 2^32");
       positions_.emplace_back(float(c[0] * scale_), float(c[1] * scale_), float(c[2] * scale_));
     } else if (key == "vt") {
@@ -232,6 +238,9 @@ class ObjParser {
         if (vertex_normal_[c.v] < 0) vertex_normal_[c.v] = c.vn;
       }
     }
+    if (mesh_.triangles.size() + (corners_.size() - 2) > limits_.max_triangles)
+      fail(over_limit(std::to_string(mesh_.triangles.size() + corners_.size() - 2) + " triangles", "triangles",
+                      limits_.max_triangles));
     for (size_t i = 1; i + 1 < corners_.size(); ++i) {
       mesh_.triangles.push_back({corners_[0].v, corners_[i].v, corners_[i + 1].v});
       mesh_.triangle_part.push_back(part);
@@ -282,6 +291,7 @@ class ObjParser {
   std::string_view text_;
   const std::string& name_;
   double scale_;
+  LoadLimits limits_;
   size_t line_ = 0;
   Mesh mesh_;
   std::vector<Vec3> positions_, normals_;
@@ -297,19 +307,24 @@ class ObjParser {
 }  // namespace
 
 Result<Mesh> parse_obj(std::string_view text, const std::string& name, const MeshLoadOptions& options) {
-  return ObjParser(text, name, millimetres_per(options.units.value_or(Units::mm))).run();
+  return ObjParser(text, name, millimetres_per(options.units.value_or(Units::mm)), options.limits).run();
 }
 
 Result<Mesh> read_obj(std::istream& in, const std::string& name, const MeshLoadOptions& options) {
   std::string text;
   char buf[1 << 16];
-  while (in.read(buf, sizeof buf) || in.gcount() > 0) text.append(buf, static_cast<size_t>(in.gcount()));
+  while (in.read(buf, sizeof buf) || in.gcount() > 0) {
+    text.append(buf, static_cast<size_t>(in.gcount()));
+    if (text.size() > options.limits.max_file_bytes)
+      return Error{name + ": " + over_limit("the stream has more than " + std::to_string(options.limits.max_file_bytes) + " bytes",
+                                            "file_bytes", options.limits.max_file_bytes)};
+  }
   if (in.bad()) return Error{name + ": read error, expected a readable stream"};
   return parse_obj(text, name, options);
 }
 
 Result<Mesh> load_obj(const std::filesystem::path& path, const MeshLoadOptions& options) {
-  auto bytes = detail::read_file_bytes(path);
+  auto bytes = detail::read_file_bytes(path, options.limits.max_file_bytes);
   if (!bytes) return bytes.error();
   return parse_obj(*bytes, path.string(), options);
 }

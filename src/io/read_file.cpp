@@ -8,7 +8,7 @@
 
 namespace palpebra::io::detail {
 
-Result<std::string> read_file_bytes(const std::filesystem::path& path) {
+Result<std::string> read_file_bytes(const std::filesystem::path& path, size_t max_bytes) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
     return Error{path.string() + ": cannot open: it is a folder, expected a file"};
@@ -19,10 +19,22 @@ Result<std::string> read_file_bytes(const std::filesystem::path& path) {
     std::string why = e == ENOENT ? "No such file" : std::strerror(e);
     return Error{path.string() + ": cannot open: " + why};
   }
+  auto too_big = [&](size_t size) {
+    return Error{path.string() + ": " +
+                 over_limit("the file has " + std::to_string(size) + " bytes or more", "file_bytes", max_bytes)};
+  };
   std::string bytes;
+  if (std::filesystem::is_regular_file(path, ec)) {
+    const auto size = std::filesystem::file_size(path, ec);
+    if (!ec && size > max_bytes) return too_big(size);
+    if (!ec) bytes.reserve(size);
+  }
   char buf[1 << 16];
   size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, f.get())) > 0) bytes.append(buf, n);
+  while ((n = std::fread(buf, 1, sizeof buf, f.get())) > 0) {
+    if (bytes.size() + n > max_bytes) return too_big(bytes.size() + n);  // a pipe, or a file that grew
+    bytes.append(buf, n);
+  }
   if (std::ferror(f.get())) return Error{path.string() + ": read error: " + std::strerror(errno)};
   return bytes;
 }

@@ -1,12 +1,13 @@
 // Rig JSON reading and writing.
 #include "palpebra/io/rig_file.hpp"
 
+#include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
+#include "nesting_depth.hpp"
 #include "palpebra/io/atomic_file.hpp"
+#include "read_file.hpp"
 
 namespace palpebra::io {
 
@@ -32,8 +33,29 @@ struct Reader {
   float number(const json& j, const std::string& field, float lo, float hi) const {
     if (!j.is_number()) throw Failure(at(field) + "expected a number");
     const float v = j.get<float>();
-    if (!(v >= lo && v <= hi)) throw Failure(at(field) + "expected a number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    if (!(v >= lo && v <= hi)) {
+      // A rig written in other units than millimetres (a common mix-up).
+      std::string hint;
+      if (v > 0 && v * 1000 >= lo && v * 1000 <= hi) hint = " (this looks like metres; rig files are in millimetres)";
+      else if (v > 0 && v * 10 >= lo && v * 10 <= hi) hint = " (this looks like centimetres; rig files are in millimetres)";
+      throw Failure(at(field) + "expected a number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "] mm, got " +
+                    std::to_string(v) + hint);
+    }
     return v;
+  }
+  // The eyeball vertices must lie about radius_mm from centre_mm: otherwise the
+  // rig and the mesh are in different units (or the rig is for another mesh).
+  void check_eyeball_fits_mesh(const Eyeball& e, const std::string& field) const {
+    if (e.vertices.empty()) return;
+    std::vector<float> d;
+    d.reserve(e.vertices.size());
+    for (uint32_t v : e.vertices) d.push_back((mesh.positions[v] - e.centre).norm());
+    std::nth_element(d.begin(), d.begin() + ptrdiff_t(d.size() / 2), d.end());
+    const float median = d[d.size() / 2];
+    if (!(median >= 0.5f * e.radius_mm && median <= 1.5f * e.radius_mm))
+      throw Failure(at(field + ".eyeball_vertices") + "the eyeball vertices lie " + std::to_string(median) +
+                    " mm from centre_mm (median), expected about radius_mm = " + std::to_string(e.radius_mm) +
+                    ": are the mesh and the rig in the same units (mm; see --units) and is the rig for this mesh?");
   }
   std::vector<uint32_t> indices(const json& j, const std::string& field, bool required = true) const {
     if (j.is_null() && !required) return {};
@@ -75,15 +97,21 @@ Result<void> write_rig_json(const std::filesystem::path& path, const HeadRig& ri
   return write_bytes_atomically(path, j.dump(1) + "\n");
 }
 
-Result<HeadRig> read_rig_json(const std::filesystem::path& path, const Mesh& mesh) {
-  std::ifstream in(path);
-  if (!in) return Error{path.string() + ": cannot open the rig file"};
-  std::stringstream ss;
-  ss << in.rdbuf();
-  json j = json::parse(ss.str(), nullptr, false);
-  if (j.is_discarded()) return Error{path.string() + ": not valid JSON"};
+Result<HeadRig> read_rig_json(const std::filesystem::path& path, const Mesh& mesh, const LoadLimits& limits) {
+  Result<std::string> text = detail::read_file_bytes(path, limits.max_file_bytes);
+  if (!text) return text.error();
+  return parse_rig_json(*text, path.string(), mesh, limits);
+}
+
+Result<HeadRig> parse_rig_json(std::string_view text, const std::string& name, const Mesh& mesh, const LoadLimits& limits) {
+  if (text.size() > limits.max_file_bytes)
+    return Error{name + ": " + over_limit("the text has " + std::to_string(text.size()) + " bytes", "file_bytes",
+                                          limits.max_file_bytes)};
+  if (auto r = detail::check_nesting_depth(text, name, limits.max_nesting_depth); !r) return r.error();
+  json j = json::parse(text, nullptr, false);
+  if (j.is_discarded()) return Error{name + ": not valid JSON (expected a rig from `palpebra rig --out`)"};
   try {
-    Reader r{path.string(), mesh};
+    Reader r{name, mesh};
     if (!j.is_object() || j.value("format", "") != "palpebra-rig") throw Failure(r.at("format") + "expected \"palpebra-rig\"");
     if (j.value("version", 0) != 1) throw Failure(r.at("version") + "expected 1");
     if (j.contains("mesh") && j["mesh"].value("vertices", size_t(0)) != mesh.positions.size())
@@ -106,6 +134,7 @@ Result<HeadRig> read_rig_json(const std::filesystem::path& path, const Mesh& mes
       e.eyeball.optical_axis =
           je.contains("optical_axis") ? r.vec3(je["optical_axis"], base + ".optical_axis").normalized() : e.eyeball.primary_direction;
       e.eyeball.vertices = r.indices(je.value("eyeball_vertices", json()), base + ".eyeball_vertices");
+      r.check_eyeball_fits_mesh(e.eyeball, base);
       e.upper_margin = r.indices(je.value("upper_margin", json()), base + ".upper_margin");
       e.lower_margin = r.indices(je.value("lower_margin", json()), base + ".lower_margin");
       e.upper_crease = r.indices(je.value("upper_crease", json()), base + ".upper_crease", false);
@@ -125,7 +154,7 @@ Result<HeadRig> read_rig_json(const std::filesystem::path& path, const Mesh& mes
   } catch (const Failure& f) {
     return Error{f.what()};
   } catch (const json::exception& e) {
-    return Error{path.string() + ": " + e.what()};
+    return Error{name + ": " + e.what()};
   }
 }
 

@@ -8,6 +8,9 @@
 #include <sstream>
 
 #include "cli_support.hpp"
+#include "palpebra/head/builtin_head.hpp"
+#include "palpebra/io/mesh_file.hpp"
+#include "palpebra/io/rig_file.hpp"
 
 namespace fs = std::filesystem;
 using palpebra::test::cli_scratch;
@@ -56,4 +59,45 @@ TEST(BadInputCorpus, EveryCaseGivesItsErrorANonZeroExitAndNoOutput) {
     EXPECT_FALSE(fs::exists(out)) << cmd;
     EXPECT_EQ(r.err.find("terminate called"), std::string::npos) << cmd;
   }
+}
+
+// The corpus cases that need a whole head: made here from the built-in head.
+//  - non-manifold lids: a third triangle on an upper-lid margin edge;
+//  - mixed units: the head read as centimetres with a rig made in millimetres.
+// Same contract: an error naming the file and the place, non-zero exit, no output.
+TEST(BadInputCorpus, NonManifoldLidsAndMixedUnitsOnAWholeHead) {
+  const palpebra::Head head = palpebra::make_builtin_head();
+  palpebra::Mesh fin = head.mesh;
+  const palpebra::EyeRig& e = head.rig.eyes[0];
+  const uint32_t a = e.upper_margin[40], b = e.upper_margin[41];
+  fin.positions.push_back(fin.positions[a] + palpebra::Vec3(0, 1, 2));
+  fin.normals.push_back(palpebra::Vec3::UnitZ());
+  if (!fin.uvs.empty()) fin.uvs.push_back(palpebra::Vec2::Zero());
+  fin.triangles.push_back({a, b, uint32_t(fin.positions.size() - 1)});
+  fin.triangle_part.push_back(fin.triangle_part.front());
+  const fs::path fin_path = cli_scratch("non_manifold_lids.glb");
+  ASSERT_TRUE(palpebra::io::save_mesh(fin, fin_path).ok());
+  const fs::path head_path = cli_scratch("head_mm.obj"), rig_path = cli_scratch("rig_mm.json");
+  ASSERT_TRUE(palpebra::io::save_mesh(head.mesh, head_path).ok());
+  ASSERT_TRUE(palpebra::io::write_rig_json(rig_path, head.rig, head.mesh).ok());
+
+  struct Generated {
+    std::string args, file, expect;
+  };
+  const Generated cases[] = {
+      {"--head '" + fin_path.string() + "'", "non_manifold_lids.glb", "non-manifold lid region around the left eye"},
+      {"--head '" + head_path.string() + "' --units cm --rig '" + rig_path.string() + "'", "rig_mm.json",
+       "eyes.left.eyeball_vertices: the eyeball vertices lie"},
+  };
+  int n = 0;
+  for (const Generated& c : cases) {
+    const fs::path out = cli_scratch("generated_out_" + std::to_string(n++) + ".json");
+    fs::remove(out);
+    const auto r = run_cli("pose " + c.args + " --out '" + out.string() + "'");
+    EXPECT_NE(r.exit_code, 0) << c.args;
+    EXPECT_NE(r.err.find(c.file), std::string::npos) << "the error names the file: " << r.err;
+    EXPECT_NE(r.err.find(c.expect), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out));
+  }
+  for (const fs::path& p : {fin_path, head_path, rig_path}) fs::remove(p);
 }

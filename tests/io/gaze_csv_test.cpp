@@ -57,5 +57,7 @@ TEST(GazeCsv, RowLimitIsEnforcedAndSaysHowToRaiseIt) {
   lim.max_rows = 2;
   auto r = parse_gaze_csv("g.csv", "t_s,yaw_deg,pitch_deg\n0,0,0\n1,0,0\n2,0,0\n", lim);
   ASSERT_FALSE(r.ok());
-  EXPECT_NE(r.error().message.find("max_rows"), std::string::npos);
+  EXPECT_NE(r.error().message.find("g.csv:4: more than 2 data rows: over the limit csv_rows=2 (raise it with --limit csv_rows=N"),
+            std::string::npos)
+      << r.error().message;
 }

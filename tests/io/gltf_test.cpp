@@ -375,7 +375,7 @@ TEST(GltfReader, ExponentialNodeGraphIsRefused) {
   h.doc["nodes"] = nodes;
   auto m = h.parse();
   ASSERT_FALSE(m.ok());
-  EXPECT_NE(m.error().message.find("more than 100000 node instances, expected a smaller scene graph"), std::string::npos)
+  EXPECT_NE(m.error().message.find("more than 100000 node instances: over the limit gltf_nodes=100000"), std::string::npos)
       << m.error().message;
 }
 

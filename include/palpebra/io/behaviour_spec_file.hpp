@@ -12,16 +12,20 @@
 
 #include "palpebra/behaviour/behaviour_spec.hpp"
 #include "palpebra/error.hpp"
+#include "palpebra/io/load_limits.hpp"
 
 namespace palpebra::io {
 
 // Parses TOML text; `name` (usually the file name) prefixes error messages.
 // The result has passed validate().
-Result<BehaviourSpec> parse_behaviour_spec_toml(std::string_view text, const std::string& name);
+Result<BehaviourSpec> parse_behaviour_spec_toml(std::string_view text, const std::string& name,
+                                                const LoadLimits& limits = default_load_limits());
 // Parses JSON text with the same fields (JSON has no comments; lines are given
 // for syntax errors, field paths for everything else).
-Result<BehaviourSpec> parse_behaviour_spec_json(std::string_view text, const std::string& name);
+Result<BehaviourSpec> parse_behaviour_spec_json(std::string_view text, const std::string& name,
+                                                const LoadLimits& limits = default_load_limits());
 // Reads a .toml or .json file (chosen by extension).
-Result<BehaviourSpec> load_behaviour_spec(const std::filesystem::path& path);
+Result<BehaviourSpec> load_behaviour_spec(const std::filesystem::path& path,
+                                          const LoadLimits& limits = default_load_limits());
 
 }  // namespace palpebra::io

@@ -14,6 +14,7 @@
 
 #include "palpebra/error.hpp"
 #include "palpebra/eyes/gaze.hpp"
+#include "palpebra/io/load_limits.hpp"
 
 namespace palpebra::io {
 
@@ -28,10 +29,11 @@ struct GazeRecording {
   bool has_blink = false;  // the file carried a blink column
 };
 
-// Limits a reader enforces, so a hostile file cannot exhaust memory.
+// Limits a CSV reader enforces, so a hostile file cannot exhaust memory; by
+// default the process-wide file_bytes and csv_rows limits (load_limits.hpp).
 struct CsvLimits {
-  size_t max_bytes = size_t(512) << 20;  // 512 MiB
-  size_t max_rows = 10'000'000;
+  size_t max_bytes = default_load_limits().max_file_bytes;
+  size_t max_rows = default_load_limits().max_csv_rows;
 };
 
 Result<GazeRecording> read_gaze_csv(const std::filesystem::path& path, const CsvLimits& limits = {});

@@ -14,6 +14,7 @@
 
 #include "palpebra/error.hpp"
 #include "palpebra/geometry/mesh.hpp"
+#include "palpebra/io/load_limits.hpp"
 
 namespace palpebra::io {
 
@@ -23,6 +24,7 @@ double millimetres_per(Units u);
 
 struct MeshLoadOptions {
   std::optional<Units> units;  // unset: mm for OBJ, m for glTF
+  LoadLimits limits = default_load_limits();  // file size, vertex and triangle counts (load_limits.hpp)
 };
 
 Result<Mesh> load_mesh(const std::filesystem::path& path, const MeshLoadOptions& options = {});

@@ -20,15 +20,22 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
+#include <string_view>
 
 #include "palpebra/error.hpp"
 #include "palpebra/head/head_rig.hpp"
+#include "palpebra/io/load_limits.hpp"
 
 namespace palpebra::io {
 
 Result<void> write_rig_json(const std::filesystem::path& path, const HeadRig& rig, const Mesh& mesh);
 // Reads a rig and checks it against `mesh` (vertex indices in range, margins
 // sharing their canthi, finite numbers). Errors name the JSON field.
-Result<HeadRig> read_rig_json(const std::filesystem::path& path, const Mesh& mesh);
+Result<HeadRig> read_rig_json(const std::filesystem::path& path, const Mesh& mesh,
+                              const LoadLimits& limits = default_load_limits());
+// The same from memory; `name` (usually the file's path) prefixes messages.
+Result<HeadRig> parse_rig_json(std::string_view text, const std::string& name, const Mesh& mesh,
+                               const LoadLimits& limits = default_load_limits());
 
 }  // namespace palpebra::io

@@ -1,0 +1,37 @@
+#include "soak_jitter.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <vector>
+
+#include "palpebra/behaviour/behaviour_engine.hpp"
+
+namespace palpebra::cli {
+
+Result<SoakJitter> measure_soak_jitter(const Head& head, const EyelidEngine& engine, long long frames, uint64_t seed) {
+  if (frames < 1) return Error{"soak jitter: expected at least 1 frame"};
+  BehaviourSpec spec;
+  spec.fps = 60;
+  spec.duration_s = double(frames) / spec.fps;
+  spec.seed = seed;
+  spec.mode = GazeMode::talking;
+  Result<BehaviourEngine> behaviour = BehaviourEngine::create(spec, head.rig.eyeballs());
+  if (!behaviour) return behaviour.error();
+  Mesh mesh = head.mesh;
+  std::vector<double> ns(static_cast<size_t>(frames));
+  for (long long i = 0; i < frames; ++i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const LidState state = to_lid_state(behaviour->step());
+    engine.pose(state, mesh);
+    ns[size_t(i)] = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count();
+  }
+  SoakJitter j;
+  j.frames = frames;
+  j.max_ns = *std::max_element(ns.begin(), ns.end());
+  std::sort(ns.begin(), ns.end());
+  j.median_ns = ns[ns.size() / 2];
+  j.p99_ns = ns[std::min(ns.size() - 1, size_t(double(ns.size()) * 0.99))];
+  return j;
+}
+
+}  // namespace palpebra::cli
