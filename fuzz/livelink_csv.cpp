@@ -21,8 +21,8 @@ PALPEBRA_FUZZ_TARGET(livelink_csv) {
     if (!std::isfinite(s.t_s)) fuzz::broken("a non-finite time");
     if (i > 0 && !(s.t_s > g.samples[i - 1].t_s)) fuzz::broken("times do not increase");
     for (int e = 0; e < 2; ++e)
-      if (!std::isfinite(s.gaze.eye[size_t(e)].yaw_deg) || !std::isfinite(s.gaze.eye[size_t(e)].pitch_deg))
-        fuzz::broken("a frame has a non-finite gaze");
+      if (!(std::abs(s.gaze.eye[size_t(e)].yaw_deg) <= 90) || !(std::abs(s.gaze.eye[size_t(e)].pitch_deg) <= 90))
+        fuzz::broken("a frame's gaze is not a finite eye rotation within ±90°");
   }
   return true;
 }

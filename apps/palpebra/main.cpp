@@ -12,6 +12,14 @@ int main(int argc, char** argv) {
   CLI::App app{"palpebra: gaze in, living eyes out. Eyeballs and eyelids animated together."};
   app.require_subcommand(1);
   app.set_version_flag("--version", "palpebra 0.1.0");
+  // Loader limits (docs/limits.md): PALPEBRA_LIMITS, then --limit, which every
+  // command accepts (fallthrough lets it follow the subcommand's name).
+  std::vector<std::string> limit_settings;
+  app.add_option("--limit", limit_settings,
+                 "raise or lower a loader limit, NAME=VALUE (" + palpebra::io::load_limit_names() +
+                     "; e.g. vertices=5e6, file_bytes=2Gi); also PALPEBRA_LIMITS=NAME=VALUE,...")
+      ->type_name("NAME=VALUE");
+  app.fallthrough();  // before the subcommands, which inherit it
   palpebra::cli::Runner run;
   palpebra::cli::add_info_command(app, run);
   palpebra::cli::add_pose_command(app, run);
@@ -22,14 +30,6 @@ int main(int argc, char** argv) {
   palpebra::cli::add_demo_command(app, run);
   palpebra::cli::add_evaluate_command(app, run);
   palpebra::cli::add_bench_command(app, run);
-  // Loader limits (docs/limits.md): PALPEBRA_LIMITS, then --limit, which every
-  // command accepts (fallthrough lets it follow the subcommand's name).
-  std::vector<std::string> limit_settings;
-  app.add_option("--limit", limit_settings,
-                 "raise or lower a loader limit, NAME=VALUE (" + palpebra::io::load_limit_names() +
-                     "; e.g. vertices=5e6, file_bytes=2Gi); also PALPEBRA_LIMITS=NAME=VALUE,...")
-      ->type_name("NAME=VALUE");
-  app.fallthrough();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -2,6 +2,7 @@
 #include "palpebra/io/calibration_file.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <nlohmann/json.hpp>
 
 #include "csv_table.hpp"
@@ -44,18 +45,23 @@ double number(const json& j, const char* key, const std::string& field) {
 // are eye rotations, contractions are muscle units (mm for the methods
 // palpebra calibrates, tens at most), rows are distinct angles.
 constexpr double kMaxContraction = 1000, kMinPitchStepDeg = 1e-6;
+std::string g(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
 void check_table_bounds(const ContractionTable& t, const std::string& field) {
   for (double k : {t.k_min, t.k_max})
     if (std::abs(k) > kMaxContraction)
       throw Failure(field + ": k_min and k_max: expected numbers within ±" + std::to_string(int(kMaxContraction)) +
-                    ", got " + std::to_string(k));
+                    ", got " + g(k));
   for (size_t i = 0; i < t.pitch_deg.size(); ++i) {
     const std::string row = "[" + std::to_string(i) + "]";
     if (std::abs(t.pitch_deg[i]) > 90)
       throw Failure(field + ".pitch_deg" + row + ": expected an eye angle within ±90°, got " + std::to_string(t.pitch_deg[i]));
     if (i < t.contraction.size() && std::abs(t.contraction[i]) > kMaxContraction)
       throw Failure(field + ".contraction" + row + ": expected a contraction within ±" +
-                    std::to_string(int(kMaxContraction)) + ", got " + std::to_string(t.contraction[i]));
+                    std::to_string(int(kMaxContraction)) + ", got " + g(t.contraction[i]));
     if (i > 0 && t.pitch_deg[i] - t.pitch_deg[i - 1] < kMinPitchStepDeg)
       throw Failure(field + ".pitch_deg" + row + ": expected angles increasing by at least 1e-6° from row to row");
   }

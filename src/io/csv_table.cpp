@@ -31,9 +31,9 @@ Result<Table> parse(std::string name, std::string text, size_t max_rows, size_t 
     return Error{name + ": " + over_limit("the text has " + std::to_string(text.size()) + " bytes", "file_bytes", max_bytes)};
   Table t;
   t.name = std::move(name);
-  t.text = std::move(text);
-  if (t.text.find('\0') != std::string::npos) return Error{t.name + ": not a text CSV file (it contains NUL bytes)"};
-  std::string_view all(t.text);
+  t.text = std::make_unique<const std::string>(std::move(text));
+  if (t.text->find('\0') != std::string::npos) return Error{t.name + ": not a text CSV file (it contains NUL bytes)"};
+  std::string_view all(*t.text);
   size_t line_no = 0, pos = 0;
   while (pos <= all.size()) {
     size_t nl = all.find('\n', pos);
@@ -78,6 +78,8 @@ Result<double> number(const Table& t, const Row& r, size_t column) {
   double v = 0;
   const char* end = c.data() + c.size();
   auto [ptr, ec] = std::from_chars(c.data(), end, v);
+  if (ec == std::errc::result_out_of_range && ptr == end)
+    return Error{where(t, r, column) + "'" + std::string(c) + "' is out of range: expected a finite number"};
   if (c.empty() || ec != std::errc() || ptr != end)
     return Error{where(t, r, column) + "'" + std::string(c) + "' is not a number"};
   if (!std::isfinite(v)) return Error{where(t, r, column) + "'" + std::string(c) + "': expected a finite number"};

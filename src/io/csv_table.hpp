@@ -3,6 +3,7 @@
 #pragma once
 
 #include <charconv>
+#include <memory>
 #include <cmath>
 #include <string>
 #include <string_view>
@@ -19,7 +20,9 @@ struct Row {
 
 struct Table {
   std::string name;  // the file's name, for messages
-  std::string text;
+  // On the heap so that the views below stay valid when the Table moves (a
+  // short std::string keeps its bytes inline and a move would copy them).
+  std::unique_ptr<const std::string> text;
   std::vector<std::string_view> header;
   std::vector<Row> rows;
   size_t header_line = 0;

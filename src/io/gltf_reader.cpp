@@ -30,10 +30,11 @@ uint32_t read_u32(std::string_view b, size_t at) {
   return v;  // GLB is little-endian, as are the machines palpebra runs on
 }
 
-// Refuses a uri that could reach outside the file's folder. Empty string: fine.
-std::string uri_problem(const std::string& uri) {
-  if (uri.rfind("data:", 0) == 0) return {};
-  // Percent-decode so "%2e%2e" cannot hide "..".
+}  // namespace
+
+namespace detail {
+// "%2e%2e" -> "..", as tinygltf decodes uris before it opens them.
+std::string percent_decoded(const std::string& uri) {
   std::string d;
   for (size_t i = 0; i < uri.size(); ++i) {
     if (uri[i] == '%' && i + 2 < uri.size() && std::isxdigit(static_cast<unsigned char>(uri[i + 1])) &&
@@ -44,6 +45,17 @@ std::string uri_problem(const std::string& uri) {
       d += uri[i];
     }
   }
+  return d;
+}
+}  // namespace detail
+
+namespace {
+
+// Refuses a uri that could reach outside the file's folder. Empty string: fine.
+std::string uri_problem(const std::string& uri) {
+  if (uri.rfind("data:", 0) == 0) return {};
+  // Percent-decode so "%2e%2e" cannot hide "..".
+  const std::string d = detail::percent_decoded(uri);
   if (d.empty()) return "is empty";
   if (d.find('\0') != std::string::npos) return "contains a NUL byte";
   if (d[0] == '/' || d[0] == '\\') return "is an absolute path";
@@ -90,7 +102,11 @@ Result<void> precheck_json(const std::string& json_text, const std::string& name
       // An external buffer is a file too: the same size limit applies before tinygltf reads it.
       if (uri.rfind("data:", 0) != 0) {
         std::error_code ec;
-        const auto size = std::filesystem::file_size(base_dir / uri, ec);
+        const std::filesystem::path file = base_dir / detail::percent_decoded(uri);
+        if (std::string(list) == "buffers" && !std::filesystem::is_regular_file(file, ec))
+          return Error{name + ": " + field + ": " + quote(uri, 80) +
+                       " is missing, expected the buffer file in the glTF file's folder"};
+        const auto size = std::filesystem::file_size(file, ec);
         if (!ec && size > limits.max_file_bytes)
           return Error{name + ": " + field + ": " +
                        over_limit(quote(uri, 80) + " has " + std::to_string(size) + " bytes", "file_bytes",

@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <sstream>
 
 #include "csv_table.hpp"
@@ -101,7 +102,18 @@ Result<LiveLinkCapture> from_table(const csv::Table& t, double fps) {
     for (size_t c = 1; c < t.header.size(); ++c) {
       Result<double> v = csv::number(t, r, c);
       if (!v) return v.error();
-      if (map[c] >= 0) f.values[size_t(map[c])] = float(*v);
+      if (map[c] < 0) continue;
+      const std::string_view name = kLiveLinkColumns[size_t(map[c])];
+      const bool eye_rotation = name.find("EyeYaw") != std::string_view::npos ||
+                                name.find("EyePitch") != std::string_view::npos ||
+                                name.find("EyeRoll") != std::string_view::npos;
+      if (eye_rotation && !(std::abs(*v) <= kPi / 2))
+        return Error{csv::where(t, r, c) + std::to_string(*v) + " rad: expected an eye rotation within ±pi/2 (±90°)"};
+      if (name.rfind("EyeLook", 0) == 0 && !(*v >= -1e-3 && *v <= 1.001))
+        return Error{csv::where(t, r, c) + std::to_string(*v) + ": expected a blendshape weight in [0, 1]"};
+      if (!(std::abs(*v) <= std::numeric_limits<float>::max()))
+        return Error{csv::where(t, r, c) + std::to_string(*v) + ": expected a number within float range"};
+      f.values[size_t(map[c])] = float(*v);
     }
     for (const char* blink : {"EyeBlinkLeft", "EyeBlinkRight"}) {
       const float b = f.values[size_t(column_index(blink))];

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <nlohmann/json.hpp>
 
 #include "nesting_depth.hpp"
@@ -38,8 +39,9 @@ struct Reader {
       std::string hint;
       if (v > 0 && v * 1000 >= lo && v * 1000 <= hi) hint = " (this looks like metres; rig files are in millimetres)";
       else if (v > 0 && v * 10 >= lo && v * 10 <= hi) hint = " (this looks like centimetres; rig files are in millimetres)";
-      throw Failure(at(field) + "expected a number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "] mm, got " +
-                    std::to_string(v) + hint);
+      char range[96];
+      std::snprintf(range, sizeof range, "expected a number in [%g, %g] mm, got %g", double(lo), double(hi), double(v));
+      throw Failure(at(field) + range + hint);
     }
     return v;
   }

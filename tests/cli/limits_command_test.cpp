@@ -43,14 +43,17 @@ TEST(LimitsCommand, EnvironmentSetsLimitsAndTheOptionOverridesIt) {
   EXPECT_EQ(raised.exit_code, 0) << raised.err;
 }
 
-// Contract: an unknown limit or a bad value is a usage error (exit 2) listing the names.
+// Contract: an unknown limit (the error lists the names) or a bad value (it says
+// how to write one) is a usage error, exit 2.
 TEST(LimitsCommand, BadLimitSettingsAreUsageErrors) {
-  for (const char* bad : {"--limit verts=3", "--limit vertices=many"}) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"--limit verts=3", "unknown limit 'verts', expected one of file_bytes, vertices, triangles, csv_rows, nesting_depth, gltf_nodes"},
+      {"--limit vertices=many", "'many' is not a whole number >= 0 (write it as 5000000, 5e6, 5M or 512Mi)"}};
+  for (const auto& [bad, expect] : cases) {
     const auto r = run_cli(std::string("info ") + bad);
     EXPECT_EQ(r.exit_code, 2) << bad;
     EXPECT_NE(r.err.find("--limit"), std::string::npos) << r.err;
-    EXPECT_NE(r.err.find("file_bytes, vertices, triangles, csv_rows, nesting_depth, gltf_nodes"), std::string::npos)
-        << r.err;
+    EXPECT_NE(r.err.find(expect), std::string::npos) << r.err;
   }
   ::setenv("PALPEBRA_LIMITS", "vertices=x", 1);
   const auto env = run_cli("info");
