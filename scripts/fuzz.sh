@@ -5,6 +5,10 @@
 # (PALPEBRA_FUZZ_JOBS), from its seeds: fuzz/corpus/<format>/, the matching
 # files of tests/data, and tests/data/fuzz-regressions/<format>/. Work and
 # findings stay in build/fuzz/work/<format>/ (corpus/, artifacts/, log.txt).
+# Environment: PALPEBRA_FUZZ_JOBS (targets at a time, 2), PALPEBRA_FUZZ_WORK
+# (the work folder), PALPEBRA_FUZZ_NO_BUILD=1 (use the targets already built).
+# A long run, one target at a time, at low priority:
+#   PALPEBRA_FUZZ_JOBS=1 PALPEBRA_FUZZ_WORK=build/fuzz/long nice -n 19 scripts/fuzz.sh 3600
 # Exits non-zero when any target reports a crash, a leak, a timeout, running out
 # of memory or a sanitizer error; the inputs that did it are kept in artifacts/.
 # Found one? Copy it to tests/data/fuzz-regressions/<format>/ (the fuzz
@@ -16,10 +20,13 @@ seconds=${1:-60}
 formats=(obj gltf rig_json calibration_json calibration_csv behaviour_toml behaviour_json gaze_csv livelink_csv)
 [ $# -gt 0 ] && formats=("$@")
 jobs=${PALPEBRA_FUZZ_JOBS:-2}
+workdir=${PALPEBRA_FUZZ_WORK:-build/fuzz/work}  # a long run beside CI's: its own folder
 
-bash scripts/install-deps.sh >/dev/null
-cmake --preset fuzz >/dev/null
-cmake --build --preset fuzz -j2
+if [ -z "${PALPEBRA_FUZZ_NO_BUILD:-}" ]; then
+  bash scripts/install-deps.sh >/dev/null
+  cmake --preset fuzz >/dev/null
+  cmake --build --preset fuzz -j2
+fi
 
 # Seeds from the project's own test files, by format.
 seeds_of() {
@@ -37,7 +44,7 @@ seeds_of() {
 }
 
 run_one() {
-  local f=$1 work=build/fuzz/work/$1
+  local f=$1 work=$workdir/$1
   mkdir -p "$work/corpus" "$work/artifacts" "$work/seeds"
   for s in $(seeds_of "$f") fuzz/corpus/"$f"/* tests/data/fuzz-regressions/"$f"/*; do
     [ -f "$s" ] && cp "$s" "$work/seeds/"
@@ -58,7 +65,7 @@ run_one() {
   fi
 }
 
-rm -f build/fuzz/work/*/rc
+rm -f "$workdir"/*/rc
 running=0
 for f in "${formats[@]}"; do
   [ -x "build/fuzz/fuzz/fuzz_$f" ] || { echo "fuzz: no target fuzz_$f (formats: ${formats[*]})" >&2; exit 2; }
@@ -69,11 +76,11 @@ done
 wait
 failed=0
 for f in "${formats[@]}"; do
-  rc=$(cat "build/fuzz/work/$f/rc" 2>/dev/null || echo 1)
+  rc=$(cat "$workdir/$f/rc" 2>/dev/null || echo 1)
   [ "$rc" -eq 0 ] || failed=$((failed + 1))
 done
 if [ "$failed" -gt 0 ]; then
-  echo "fuzz: $failed of ${#formats[@]} targets found problems; inputs in build/fuzz/work/<format>/artifacts/" >&2
+  echo "fuzz: $failed of ${#formats[@]} targets found problems; inputs in $workdir/<format>/artifacts/" >&2
   exit 1
 fi
 echo "fuzz: all ${#formats[@]} targets ran $seconds s with no crash, leak, timeout or sanitizer report"

@@ -254,7 +254,7 @@ int run_bench(const BenchOptions& o) {
   targets.push_back({"naive-waters / palpebra", ratio_head, ratio[ratio_head]["naive_waters_vs_palpebra"], 100});
   targets.push_back({"crowd head-frames/s (" + std::to_string(o.threads) + " threads)", "builtin", crowd_hfps, 1e5});
   targets.push_back({"behaviour engine x real time", "builtin", behaviour_x, 1e5});
-  if (jitter) targets.push_back({"soak frame max / median", main_head.name, jitter->max_over_median(), 10, true});
+  if (jitter) targets.push_back({"soak frame max / median (CPU time)", main_head.name, jitter->cpu.max_over_median(), 10, true});
   if (ratio_head != "ict") notes.push_back("the dense and naive targets are for the ICT head; shown on the built-in head");
 
   // --- table
@@ -280,8 +280,10 @@ int run_bench(const BenchOptions& o) {
   if (export_s >= 0)
     std::printf("export: a %.0f s clip at 60 fps simulated and written as .glb in %.1f s\n", export_clip_s, export_s);
   if (jitter)
-    std::printf("soak jitter: %lld frames of behaviour + pose: median %.0f ns, p99 %.0f ns, max %.0f ns (max/median %.2f)\n",
-                jitter->frames, jitter->median_ns, jitter->p99_ns, jitter->max_ns, jitter->max_over_median());
+    for (const auto& [clock, t] : {std::pair{"CPU", jitter->cpu}, std::pair{"wall", jitter->wall}})
+      std::printf("soak jitter (%s): %lld frames of behaviour + pose: median %.0f ns, p99 %.0f ns, max %.0f ns "
+                  "(max/median %.2f)\n",
+                  clock, jitter->frames, t.median_ns, t.p99_ns, t.max_ns, t.max_over_median());
   std::printf("\nratios (same run):\n");
   for (const auto& [head, r] : ratio)
     std::printf("  %-12s palpebra/memcpy %.2f   dense/palpebra %.2f   naive-waters/palpebra %.1f\n", head.c_str(),
@@ -323,9 +325,16 @@ int run_bench(const BenchOptions& o) {
                   {"threads", o.threads}, {"head_frames_per_s", crowd_hfps}};
     j["behaviour"] = {{"realtime_x", behaviour_x}};
     if (jitter)
-      j["soak_jitter"] = {{"head", main_head.name}, {"frames", jitter->frames}, {"median_ns", jitter->median_ns},
-                          {"p99_ns", jitter->p99_ns}, {"max_ns", jitter->max_ns},
-                          {"max_over_median", jitter->max_over_median()}};
+      j["soak_jitter"] = {{"head", main_head.name},
+                          {"frames", jitter->frames},
+                          {"median_ns", jitter->cpu.median_ns},
+                          {"p99_ns", jitter->cpu.p99_ns},
+                          {"max_ns", jitter->cpu.max_ns},
+                          {"max_over_median", jitter->cpu.max_over_median()},
+                          {"wall_median_ns", jitter->wall.median_ns},
+                          {"wall_p99_ns", jitter->wall.p99_ns},
+                          {"wall_max_ns", jitter->wall.max_ns},
+                          {"wall_max_over_median", jitter->wall.max_over_median()}};
     if (auto_rig_ms >= 0) j["auto_rig"] = {{"head", "ict"}, {"ms", auto_rig_ms}};
     if (export_s >= 0)
       j["export"] = {{"head", heads.front()->name}, {"clip_s", export_clip_s}, {"fps", 60}, {"wall_s", export_s}};

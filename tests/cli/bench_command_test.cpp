@@ -47,8 +47,9 @@ TEST(BenchCommand, QuickJsonHasTheStableKeysForEveryCase) {
   EXPECT_EQ(j["ratios"]["head"], heads.back()) << "the ratios are the ICT head's when it is there";
   EXPECT_TRUE(j["crowd"]["head_frames_per_s"].is_number());
   EXPECT_TRUE(j["behaviour"]["realtime_x"].is_number());
-  // The soak/jitter case (issue #10: no frame over 10x the median, measured here).
-  for (const char* k : {"frames", "median_ns", "p99_ns", "max_ns", "max_over_median"})
+  // The soak/jitter case (issue #10: no frame over 10x the median, measured here;
+  // the un-prefixed keys are thread CPU time, wall_* wall time).
+  for (const char* k : {"frames", "median_ns", "p99_ns", "max_ns", "max_over_median", "wall_max_over_median"})
     EXPECT_TRUE(j["soak_jitter"][k].is_number()) << "soak_jitter." << k;
   EXPECT_TRUE(j["machine"]["cpu"].is_string());
   std::filesystem::remove(json_path);

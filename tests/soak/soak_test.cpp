@@ -4,7 +4,8 @@
 // points mixed with the idle gaze model), spontaneous, scripted and
 // gaze-evoked blinks, lid saccades and micro-movements. Contracts afterwards:
 //  - the engine keeps no state: primary gaze with no blink, posed into the
-//    buffer that took 216,000 frames, gives the rest lids within 0.01 mm;
+//    buffer that took 216,000 frames, gives the rest lids within 0.01 mm (of a
+//    fresh primary-gaze pose, and of the head's rest mesh);
 //  - resident memory (/proc/self/statm) stays flat after warm-up, within 1 MB;
 //  - the same seed gives the same final state bit for bit (a second behaviour
 //    engine runs in lockstep and the final pose is repeated into a fresh mesh).
@@ -102,7 +103,8 @@ double max_lid_difference_mm(const Mesh& a, const Mesh& b, const std::vector<uin
 }
 
 // Contract (issue #10 soak): after an hour of random gaze and blinks into one
-// reused buffer, primary gaze without blink gives the rest lids within 0.01 mm;
+// reused buffer, primary gaze without blink gives the rest lids within 0.01 mm
+// (both a fresh primary-gaze pose and the head's rest mesh);
 // memory stays flat within 1 MB after warm-up; the same seed gives the same
 // final state bit for bit.
 TEST(Soak, AnHourOfBehaviourLeavesNoDriftNoGrowthAndIsDeterministic) {
@@ -170,7 +172,9 @@ TEST(Soak, AnHourOfBehaviourLeavesNoDriftNoGrowthAndIsDeterministic) {
   Mesh final_pose = buffer;
   engine->pose(LidState{}, buffer);
   const double drift = max_lid_difference_mm(buffer, rest, engine->touched_vertices());
-  EXPECT_LE(drift, 0.01) << "mm between the lids after the soak and the rest lids";
+  EXPECT_LE(drift, 0.01) << "mm between the lids after the soak and a fresh primary-gaze pose";
+  const double from_rest_mesh = max_lid_difference_mm(buffer, head.mesh, engine->touched_vertices());
+  EXPECT_LE(from_rest_mesh, 0.01) << "mm between the lids after the soak and the head's rest mesh";
 
   // Flat memory after warm-up.
   const double growth_mb = (double(rss_max) - double(rss_min)) / (1024.0 * 1024.0);
@@ -183,9 +187,11 @@ TEST(Soak, AnHourOfBehaviourLeavesNoDriftNoGrowthAndIsDeterministic) {
   engine->pose(to_lid_state(last), fresh);
   EXPECT_EQ(std::memcmp(fresh.positions.data(), final_pose.positions.data(), fresh.positions.size() * sizeof(Vec3)), 0)
       << "the final frame posed into a fresh mesh differs from the reused buffer";
-  std::printf("soak: %lld frames (%.0f s of behaviour), %lld blinks, %lld saccades, lid drift %.2g mm, "
+  std::printf("soak: %lld frames (%.0f s of behaviour), %lld blinks, %lld saccades, lid drift %.2g mm "
+              "(%.2g mm from the rest mesh), "
               "resident %.1f MB (+%.3f MB after warm-up), final state hash %016llx\n",
-              frames, double(frames) / kFps, blinks, saccades, drift, double(rss_after_warm_up) / (1024.0 * 1024.0),
+              frames, double(frames) / kFps, blinks, saccades, drift, from_rest_mesh,
+              double(rss_after_warm_up) / (1024.0 * 1024.0),
               growth_mb, static_cast<unsigned long long>(hash));
 }
 
