@@ -456,6 +456,11 @@ class GltfReader {
       if (it != blocks_.end()) {
         std::tie(base, count) = it->second;
       } else {
+        // The limit before reading, so a huge (zero-filled) accessor costs nothing.
+        const size_t declared = accessor(pos, afield + "POSITION").count;
+        if (mesh_.positions.size() + declared > limits_.max_vertices)
+          fail(afield + "POSITION", over_limit(std::to_string(mesh_.positions.size() + declared) + " vertices in all",
+                                               "vertices", limits_.max_vertices));
         auto positions = read_floats<3>(pos, afield + "POSITION", false);
         count = positions.size();
         if (mesh_.positions.size() + count > limits_.max_vertices)
