@@ -119,7 +119,7 @@ Result<Calibration> parse_calibration_json(std::string_view text, const std::str
   try {
     if (!j.is_object() || j.value("format", "") != "palpebra-calibration")
       throw Failure("format: expected \"palpebra-calibration\"");
-    if (j.value("version", 0) != 1) throw Failure("version: expected 1");
+    if (!(j.value("version", json()) == 1)) throw Failure("version: expected 1");  // compared as JSON: no cast
     Calibration c;
     if (j.contains("targets")) {
       c.targets_name = j["targets"].value("name", "");

@@ -115,11 +115,16 @@ Result<HeadRig> parse_rig_json(std::string_view text, const std::string& name, c
   try {
     Reader r{name, mesh};
     if (!j.is_object() || j.value("format", "") != "palpebra-rig") throw Failure(r.at("format") + "expected \"palpebra-rig\"");
-    if (j.value("version", 0) != 1) throw Failure(r.at("version") + "expected 1");
-    if (j.contains("mesh") && j["mesh"].value("vertices", size_t(0)) != mesh.positions.size())
-      throw Failure(r.at("mesh.vertices") + "the rig was made for a mesh of " +
-                    std::to_string(j["mesh"].value("vertices", size_t(0))) + " vertices, this one has " +
-                    std::to_string(mesh.positions.size()));
+    // Compared as JSON values: a float such as 5e94 must not be cast to an integer.
+    if (!(j.value("version", json()) == 1)) throw Failure(r.at("version") + "expected 1");
+    if (j.contains("mesh")) {
+      const json declared = j["mesh"].is_object() ? j["mesh"].value("vertices", json()) : json();
+      if (!declared.is_number_unsigned() && !(declared.is_number_integer() && declared.get<long long>() >= 0))
+        throw Failure(r.at("mesh.vertices") + "expected the vertex count of the mesh the rig was made for");
+      if (declared.get<unsigned long long>() != mesh.positions.size())
+        throw Failure(r.at("mesh.vertices") + "the rig was made for a mesh of " + declared.dump() +
+                      " vertices, this one has " + std::to_string(mesh.positions.size()));
+    }
     HeadRig rig;
     for (Side s : {Side::left, Side::right}) {
       const std::string base = std::string("eyes.") + side_name(s);
