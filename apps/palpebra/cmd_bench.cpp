@@ -25,6 +25,7 @@
 #include "palpebra/io/atomic_file.hpp"
 #include "palpebra/io/mesh_file.hpp"
 #include "palpebra/render/renderer.hpp"
+#include "soak_jitter.hpp"
 
 namespace palpebra::cli {
 
@@ -255,6 +256,12 @@ int run_bench(const BenchOptions& o) {
   if (!time_crowd(main_head, bench::CrowdMode::drive, "crowd_drive", "drive only, for GPU skinning")) return 1;
   const double crowd_hfps = crowds.front().hfps;
 
+  // --- soak/jitter: one long session, every frame timed (soak_jitter.hpp)
+  const long long jitter_frames = quick ? 600 : 6000;
+  log("soak jitter: " + std::to_string(jitter_frames) + " frames of behaviour + pose, each timed");
+  Result<SoakJitter> jitter = measure_soak_jitter(main_head.head, main_head.engine(LidMethod::palpebra), jitter_frames, 3);
+  if (!jitter) notes.push_back("soak jitter skipped: " + jitter.error().message);
+
   // --- ratios and targets
   nlohmann::ordered_json by_head = nlohmann::ordered_json::object();
   std::map<std::string, std::map<std::string, double>> ratio;
@@ -278,6 +285,7 @@ int run_bench(const BenchOptions& o) {
   for (size_t i = 1; i < crowds.size(); ++i)
     targets.push_back({"crowd head-frames/s, " + crowds[i].label, crowds[i].head, crowds[i].hfps, 1e5});
   targets.push_back({"behaviour engine x real time", "builtin", behaviour_x, 1e5});
+  if (jitter) targets.push_back({"soak frame max / median (CPU time)", main_head.name, jitter->cpu.max_over_median(), 10, true});
   if (ratio_head != "ict") notes.push_back("the dense and naive targets are for the ICT head; shown on the built-in head");
 
   // --- table
@@ -310,6 +318,11 @@ int run_bench(const BenchOptions& o) {
                 export_clip_s, export_frames, export_s, export_cpu_s, export_report.targets, export_report.rms_mm,
                 export_report.max_mm, export_report.posed_frames, export_report.passes,
                 export_report.passes == 1 ? "" : "es");
+  if (jitter)
+    for (const auto& [clock, t] : {std::pair{"CPU", jitter->cpu}, std::pair{"wall", jitter->wall}})
+      std::printf("soak jitter (%s): %lld frames of behaviour + pose: median %.0f ns, p99 %.0f ns, max %.0f ns "
+                  "(max/median %.2f)\n",
+                  clock, jitter->frames, t.median_ns, t.p99_ns, t.max_ns, t.max_over_median());
   std::printf("\nratios (same run):\n");
   for (const auto& [head, r] : ratio)
     std::printf("  %-12s palpebra/memcpy %.2f   dense/palpebra %.2f   naive-waters/palpebra %.1f\n", head.c_str(),
@@ -353,6 +366,17 @@ int run_bench(const BenchOptions& o) {
                   {"touched", c.touched},    {"heads", crowd_heads},
                   {"threads", o.threads},    {"head_frames_per_s", c.hfps}};
     j["behaviour"] = {{"realtime_x", behaviour_x}};
+    if (jitter)
+      j["soak_jitter"] = {{"head", main_head.name},
+                          {"frames", jitter->frames},
+                          {"median_ns", jitter->cpu.median_ns},
+                          {"p99_ns", jitter->cpu.p99_ns},
+                          {"max_ns", jitter->cpu.max_ns},
+                          {"max_over_median", jitter->cpu.max_over_median()},
+                          {"wall_median_ns", jitter->wall.median_ns},
+                          {"wall_p99_ns", jitter->wall.p99_ns},
+                          {"wall_max_ns", jitter->wall.max_ns},
+                          {"wall_max_over_median", jitter->wall.max_over_median()}};
     if (auto_rig_ms >= 0) j["auto_rig"] = {{"head", "ict"}, {"ms", auto_rig_ms}};
     if (export_s >= 0)
       j["export"] = {{"head", heads.front()->name},

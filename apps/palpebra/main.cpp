@@ -1,13 +1,25 @@
 // palpebra: eyelids that follow the eyes. Entry point of the command line.
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
+#include <string>
+#include <vector>
 
 #include "commands.hpp"
+#include "palpebra/io/load_limits.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"palpebra: gaze in, living eyes out. Eyeballs and eyelids animated together."};
   app.require_subcommand(1);
   app.set_version_flag("--version", "palpebra 0.1.0");
+  // Loader limits (docs/limits.md): PALPEBRA_LIMITS, then --limit, which every
+  // command accepts (fallthrough lets it follow the subcommand's name).
+  std::vector<std::string> limit_settings;
+  app.add_option("--limit", limit_settings,
+                 "raise or lower a loader limit, NAME=VALUE (" + palpebra::io::load_limit_names() +
+                     "; e.g. vertices=5e6, file_bytes=2Gi); also PALPEBRA_LIMITS=NAME=VALUE,...")
+      ->type_name("NAME=VALUE");
+  app.fallthrough();  // before the subcommands, which inherit it
   palpebra::cli::Runner run;
   palpebra::cli::add_info_command(app, run);
   palpebra::cli::add_pose_command(app, run);
@@ -23,6 +35,19 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   }
+  palpebra::io::LoadLimits limits = palpebra::io::default_load_limits();
+  if (const char* env = std::getenv("PALPEBRA_LIMITS")) {
+    if (auto ok = palpebra::io::apply_limit_settings(limits, env); !ok) {
+      std::fprintf(stderr, "palpebra: error: PALPEBRA_LIMITS: %s\n", ok.error().message.c_str());
+      return 2;
+    }
+  }
+  for (const std::string& setting : limit_settings)
+    if (auto ok = palpebra::io::apply_limit_settings(limits, setting); !ok) {
+      std::fprintf(stderr, "palpebra: error: --limit: %s\n", ok.error().message.c_str());
+      return 2;
+    }
+  palpebra::io::set_default_load_limits(limits);
   try {
     return run ? run() : 0;
   } catch (const std::exception& e) {

@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <sstream>
 
 #include "csv_table.hpp"
@@ -51,6 +52,9 @@ Result<double> parse_timecode(std::string_view tc, double fps, const std::string
                    " is not a non-negative number (expected HH:MM:SS:FF[.fff])"};
     start = colon + 1;
   }
+  if (parts[0] > 1e6)
+    return Error{where + "timecode '" + std::string(tc) + "': " + std::to_string(parts[0]) +
+                 " hours, expected a capture of at most 10^6 hours"};
   if (parts[1] >= 60 || parts[2] >= 60 || parts[3] >= fps + 1)
     return Error{where + "timecode '" + std::string(tc) + "': minutes/seconds must be < 60 and frames < fps"};
   return parts[0] * 3600 + parts[1] * 60 + parts[2] + parts[3] / fps;
@@ -68,7 +72,7 @@ std::string make_timecode(double t_s, double fps) {
   return buf;
 }
 
-Result<LiveLinkCapture> from_table(const csv::Table& t, double fps, const CsvLimits& limits) {
+Result<LiveLinkCapture> from_table(const csv::Table& t, double fps) {
   if (!(fps > 0 && std::isfinite(fps))) return Error{t.name + ": the frame rate must be a positive number"};
   const std::string head = t.name + ":" + std::to_string(t.header_line) + ": header: ";
   if (t.header.empty() || t.header[0] != "Timecode")
@@ -78,9 +82,6 @@ Result<LiveLinkCapture> from_table(const csv::Table& t, double fps, const CsvLim
   for (const char* needed : {"EyeBlinkLeft", "EyeBlinkRight", "LeftEyeYaw", "LeftEyePitch", "RightEyeYaw", "RightEyePitch"})
     if (std::find(t.header.begin(), t.header.end(), needed) == t.header.end())
       return Error{head + "missing column '" + std::string(needed) + "'"};
-  if (t.rows.size() > limits.max_rows)
-    return Error{t.name + ": " + std::to_string(t.rows.size()) + " rows, over the limit of " +
-                 std::to_string(limits.max_rows) + " (raise CsvLimits::max_rows)"};
   if (t.rows.empty()) return Error{t.name + ": no frames after the header"};
   LiveLinkCapture cap;
   cap.fps = fps;
@@ -101,7 +102,18 @@ Result<LiveLinkCapture> from_table(const csv::Table& t, double fps, const CsvLim
     for (size_t c = 1; c < t.header.size(); ++c) {
       Result<double> v = csv::number(t, r, c);
       if (!v) return v.error();
-      if (map[c] >= 0) f.values[size_t(map[c])] = float(*v);
+      if (map[c] < 0) continue;
+      const std::string_view name = kLiveLinkColumns[size_t(map[c])];
+      const bool eye_rotation = name.find("EyeYaw") != std::string_view::npos ||
+                                name.find("EyePitch") != std::string_view::npos ||
+                                name.find("EyeRoll") != std::string_view::npos;
+      if (eye_rotation && !(std::abs(*v) <= kPi / 2))
+        return Error{csv::where(t, r, c) + std::to_string(*v) + " rad: expected an eye rotation within ±pi/2 (±90°)"};
+      if (name.rfind("EyeLook", 0) == 0 && !(*v >= -1e-3 && *v <= 1.001))
+        return Error{csv::where(t, r, c) + std::to_string(*v) + ": expected a blendshape weight in [0, 1]"};
+      if (!(std::abs(*v) <= std::numeric_limits<float>::max()))
+        return Error{csv::where(t, r, c) + std::to_string(*v) + ": expected a number within float range"};
+      f.values[size_t(map[c])] = float(*v);
     }
     for (const char* blink : {"EyeBlinkLeft", "EyeBlinkRight"}) {
       const float b = f.values[size_t(column_index(blink))];
@@ -118,16 +130,15 @@ float clamp01(double x) { return float(std::clamp(x, 0.0, 1.0)); }
 }  // namespace
 
 Result<LiveLinkCapture> parse_livelink_csv(const std::string& name, std::string text, double fps, const CsvLimits& limits) {
-  if (text.size() > limits.max_bytes) return Error{name + ": over the size limit (raise CsvLimits::max_bytes)"};
-  Result<csv::Table> t = csv::parse(name, std::move(text));
+  Result<csv::Table> t = csv::parse(name, std::move(text), limits.max_rows, limits.max_bytes);
   if (!t) return t.error();
-  return from_table(*t, fps, limits);
+  return from_table(*t, fps);
 }
 
 Result<LiveLinkCapture> read_livelink_csv(const std::filesystem::path& path, double fps, const CsvLimits& limits) {
-  Result<csv::Table> t = csv::read(path.string(), limits.max_bytes);
+  Result<csv::Table> t = csv::read(path.string(), limits.max_rows, limits.max_bytes);
   if (!t) return t.error();
-  return from_table(*t, fps, limits);
+  return from_table(*t, fps);
 }
 
 std::array<float, 4> eye_look_weights(Side side, const EyeAngles& a) {

@@ -55,6 +55,10 @@ TEST(BenchCommand, QuickJsonHasTheStableKeysForEveryCase) {
   EXPECT_EQ(j["crowd_drive"]["mode"], "drive");
   EXPECT_TRUE(j["crowd_drive"]["head_frames_per_s"].is_number());
   EXPECT_TRUE(j["behaviour"]["realtime_x"].is_number());
+  // The soak/jitter case (issue #10: no frame over 10x the median, measured here;
+  // the un-prefixed keys are thread CPU time, wall_* wall time).
+  for (const char* k : {"frames", "median_ns", "p99_ns", "max_ns", "max_over_median", "wall_max_over_median"})
+    EXPECT_TRUE(j["soak_jitter"][k].is_number()) << "soak_jitter." << k;
   EXPECT_TRUE(j["machine"]["cpu"].is_string());
   // The export of a 5 s clip at 60 fps (frames 0..300): timed, within the
   // morph-basis tolerance (0.05 mm RMS, 0.2 mm max), each frame posed once.
