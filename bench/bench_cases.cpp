@@ -66,7 +66,9 @@ Result<void> prepare(BenchHead& h) {
   if (!naive) return Error{h.name + ", naive-waters: " + naive.error().message};
   h.naive = *naive;
   h.naive_out = head.mesh;
-  const auto& touched = h.engine(LidMethod::palpebra).touched_vertices();
+  // The bytes pose() reads and writes for the bench's states (gaze and blink,
+  // no expression: the expression skin is not touched then).
+  const auto& touched = h.engine(LidMethod::palpebra).touched_without_expression();
   h.touched_rest.reserve(6 * touched.size());
   for (uint32_t v : touched)
     for (const Vec3* p : {&head.mesh.positions[v], &head.mesh.normals[v]})

@@ -181,7 +181,8 @@ int run_bench(const BenchOptions& o) {
   std::vector<CaseInfo> info;
   auto add = [&](const bench::BenchHead& h, std::string name, std::string kind, std::function<void(long long)> f) {
     cases.push_back(TimedCase{h.name + "/" + name, std::move(f)});
-    info.push_back({h.name, std::move(kind), h.vertex_count(), h.engine(LidMethod::palpebra).touched_vertices().size()});
+    info.push_back({h.name, std::move(kind), h.vertex_count(),
+                    h.engine(LidMethod::palpebra).touched_without_expression().size()});
   };
   for (auto& hp : heads) {
     bench::BenchHead* h = hp.get();
@@ -248,7 +249,7 @@ int run_bench(const BenchOptions& o) {
     }
     const double hfps = bench::crowd_rate(*crowd, o.threads, 2 * to.batch_s, to.rounds);
     crowds.push_back({std::move(key), std::move(label), h.name, mode, h.vertex_count(),
-                      h.engine(LidMethod::palpebra).touched_vertices().size(), hfps});
+                      h.engine(LidMethod::palpebra).touched_without_expression().size(), hfps});
     return true;
   };
   if (!time_crowd(main_head, bench::CrowdMode::pose, "crowd", "pose, full resolution")) return 1;
