@@ -65,13 +65,15 @@ bool failed_properly(const Result<T>& r, std::string_view name) {
 
 inline bool finite(const Vec3& v) { return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z()); }
 
-// A loaded mesh is valid (validate_mesh), non-empty, finite, with a normal per vertex.
+// A loaded mesh is valid (validate_mesh), non-empty, finite, with a unit normal per vertex.
 inline void check_mesh(const Mesh& m) {
   if (std::string e = validate_mesh(m); !e.empty()) broken("loaded mesh is invalid: " + e);
   if (m.triangles.empty()) broken("loaded mesh has no triangles");
   if (m.normals.size() != m.positions.size()) broken("loaded mesh lacks normals");
-  for (size_t i = 0; i < m.positions.size(); ++i)
+  for (size_t i = 0; i < m.positions.size(); ++i) {
     if (!finite(m.positions[i]) || !finite(m.normals[i])) broken("loaded mesh has a non-finite position or normal");
+    if (std::fabs(m.normals[i].norm() - 1.0f) > 1e-3f) broken("loaded mesh has a normal that is not of unit length");
+  }
 }
 
 }  // namespace palpebra::fuzz

@@ -106,16 +106,35 @@ static Vec3 face_normal_area(const Mesh& m, const Triangle& t) {
   return (m.positions[t[1]] - a).cross(m.positions[t[2]] - a);  // |n| = 2·area
 }
 
+// The same sums in double: for meshes whose float cross products overflow or
+// underflow (coordinates near the ends of the float range, which loaders
+// accept), so that every normal stays finite and of unit length.
+static void compute_normals_in_double(Mesh& mesh) {
+  std::vector<Eigen::Vector3d> sum(mesh.positions.size(), Eigen::Vector3d::Zero());
+  for (const Triangle& t : mesh.triangles) {
+    const Eigen::Vector3d a = mesh.positions[t[0]].cast<double>();
+    const Eigen::Vector3d n = (mesh.positions[t[1]].cast<double>() - a).cross(mesh.positions[t[2]].cast<double>() - a);
+    for (uint32_t v : t) sum[v] += n;
+  }
+  for (size_t v = 0; v < sum.size(); ++v) {
+    const double len = sum[v].norm();
+    mesh.normals[v] = std::isfinite(len) && len > 0 ? Vec3((sum[v] / len).cast<float>()) : Vec3(Vec3::UnitZ());
+  }
+}
+
 void compute_normals(Mesh& mesh) {
   mesh.normals.assign(mesh.positions.size(), Vec3::Zero());
   for (const Triangle& t : mesh.triangles) {
     Vec3 n = face_normal_area(mesh, t);
     for (uint32_t v : t) mesh.normals[v] += n;
   }
+  bool out_of_float_range = false;
   for (Vec3& n : mesh.normals) {
     float len = n.norm();
+    out_of_float_range |= !(len >= 1e-15f) || !std::isfinite(len);  // zero too: it may have underflowed
     n = len > 0 ? Vec3(n / len) : Vec3(Vec3::UnitZ());
   }
+  if (out_of_float_range) compute_normals_in_double(mesh);
 }
 
 NormalUpdate make_normal_update(const Mesh& mesh, std::span<const uint32_t> moving) {

@@ -484,7 +484,7 @@ class GltfReader {
           for (const auto& n : normals) {
             Eigen::Vector3d w = normal_matrix * n;
             double len = w.norm();
-            normals_.push_back(len > 0 ? Vec3((w / len).cast<float>()) : Vec3(Vec3::UnitZ()));
+            normals_.push_back(std::isfinite(len) && len > 0 ? Vec3((w / len).cast<float>()) : Vec3(Vec3::UnitZ()));
           }
         } else {
           missing_normals_ = true;

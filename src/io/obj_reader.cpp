@@ -273,9 +273,10 @@ class ObjParser {
       mesh_.normals.assign(nv, Vec3::UnitZ());
       for (size_t v = 0; v < nv; ++v)
         if (vertex_normal_[v] >= 0) {
-          Vec3 n = normals_[static_cast<size_t>(vertex_normal_[v])];
-          float len = n.norm();
-          mesh_.normals[v] = len > 0 ? Vec3(n / len) : Vec3(Vec3::UnitZ());
+          // In double: a file normal near the float range would overflow its length.
+          const Eigen::Vector3d n = normals_[static_cast<size_t>(vertex_normal_[v])].cast<double>();
+          const double len = n.norm();
+          mesh_.normals[v] = len > 0 ? Vec3((n / len).cast<float>()) : Vec3(Vec3::UnitZ());
         }
     } else {
       compute_normals(mesh_);

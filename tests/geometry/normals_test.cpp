@@ -40,6 +40,24 @@ TEST(Normals, SubsetUpdateMatchesFullRecompute) {
   EXPECT_LT(u.vertices.size(), 20u);
 }
 
+// Contract: every normal is finite and of unit length whatever the mesh's scale,
+// up to the ends of the float range the loaders accept. A triangle 2e38 across
+// overflows a float cross product (found by fuzzing OBJ); one 1.2e-11 across
+// makes its squared length a denormal that loses precision.
+TEST(Normals, UnitAndFiniteAtBothEndsOfTheFloatRange) {
+  for (float size : {2e38f, 1e30f, 1.f, 1.2e-11f, 1e-30f}) {
+    Mesh m;
+    m.positions = {Vec3(0, 0, 0), Vec3(size, 0, 0), Vec3(0, size, size)};
+    m.triangles = {{0, 1, 2}};
+    compute_normals(m);
+    for (const Vec3& n : m.normals) {
+      ASSERT_TRUE(std::isfinite(n.x()) && std::isfinite(n.y()) && std::isfinite(n.z())) << size;
+      EXPECT_NEAR(n.norm(), 1.f, 1e-5f) << size;
+      EXPECT_NEAR(n.y(), -std::sqrt(0.5f), 1e-5f) << size;  // (1,0,0) x (0,1,1) = (0,-1,1)
+    }
+  }
+}
+
 TEST(MeshValidation, ReportsOutOfRangeIndicesAndNonFiniteCoordinates) {
   Mesh m = grid(2);
   EXPECT_EQ(validate_mesh(m), "");
