@@ -5,7 +5,9 @@
 #include <benchmark/benchmark.h>
 
 #include "bench_cases.hpp"
+#include "palpebra/geometry/mesh.hpp"
 #include "palpebra/head/builtin_head.hpp"
+#include "palpebra/lids/eyelid_engine.hpp"
 
 using namespace palpebra;
 using namespace palpebra::bench;
@@ -84,6 +86,34 @@ void BM_MemcpyTouched(benchmark::State& state) {
   counters(state, *h);
 }
 BENCHMARK(BM_MemcpyTouched)->Arg(0)->Arg(1)->ArgName("ict")->Unit(benchmark::kMicrosecond);
+
+// The normal refresh alone, after a palpebra pose (gaze 15° up, blink 0.5),
+// over the vertices the palpebra method touches and their one-ring: the
+// blocked path update_normals takes (local 4-float copies, aligned vector
+// arithmetic) against the plain triangle-list path over the same
+// NormalUpdate with its blocks removed. Arguments: head, blocked (1) or not.
+void BM_NormalRefresh(benchmark::State& state) {
+  BenchHead* h;
+  if (!need(state, h)) return;
+  const EyelidEngine& engine = h->engine(LidMethod::palpebra);
+  NormalUpdate u = make_normal_update(h->head.mesh, engine.touched_without_expression());
+  if (state.range(1) == 0) u.blocks.clear();
+  Mesh m = h->head.mesh;
+  LidState s;
+  for (int e = 0; e < 2; ++e) s.gaze.eye[e].pitch_deg = 15, s.blink[e] = 0.5;
+  engine.pose(s, m);
+  for (auto _ : state) {
+    update_normals(m, u);
+    benchmark::ClobberMemory();
+  }
+  state.counters["refreshed"] = double(u.vertices.size());
+  state.counters["triangles"] = double(u.triangles.size());
+  state.counters["blocks"] = double(u.blocks.size());
+  state.counters["block_vertices"] = double(u.block_vertices.size());
+  state.counters["block_triangles"] = double(u.block_triangles.size());
+  state.SetLabel(h->name + (state.range(1) ? ", blocked" : ", triangle list"));
+}
+BENCHMARK(BM_NormalRefresh)->ArgsProduct({{0, 1}, {0, 1}})->ArgNames({"ict", "blocked"})->Unit(benchmark::kMicrosecond);
 
 // A crowd of built-in heads, each with its own behaviour, on 2 threads: one
 // iteration is 10 frames of every head. Counter: head-frames per second.

@@ -2,10 +2,15 @@
 #include "palpebra/geometry/mesh.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <limits>
 #include <sstream>
+
+#if defined(__SSE2__)
+#include <immintrin.h>
+#endif
 
 namespace palpebra {
 
@@ -156,77 +161,158 @@ NormalUpdate make_normal_update(const Mesh& mesh, std::span<const uint32_t> movi
       u.corner_mask.push_back(mask);
     }
   }
-  // Blocks: each refreshed vertex's entry, its block, and per block the
-  // triangles touching it in the order of `triangles` (so every normal is
-  // summed in the same order as without blocks: the same bits).
+  // Blocks, filled greedily in the order of `vertices`: a refreshed vertex
+  // joins the current block with all its triangles while the block's local
+  // vertices stay within kMaxBlockVertices. Each block's triangles keep the
+  // order of `triangles`, so every normal is summed in the same order as
+  // without blocks.
   constexpr uint32_t none = std::numeric_limits<uint32_t>::max();
-  std::vector<uint32_t> entry(mesh.positions.size(), none);
-  for (uint32_t i = 0; i < u.vertices.size(); ++i) entry[u.vertices[i]] = i;
-  const uint32_t nb = uint32_t((u.vertices.size() + NormalUpdate::kBlock - 1) / NormalUpdate::kBlock);
-  std::vector<std::vector<uint32_t>> block_tris(nb);
-  for (uint32_t i = 0; i < u.triangles.size(); ++i) {
-    const Triangle& t = mesh.triangles[u.triangles[i]];
-    uint32_t last = none;
-    for (int c = 0; c < 3; ++c) {
-      if (!(u.corner_mask[i] & (1 << c))) continue;
-      const uint32_t b = entry[t[c]] / NormalUpdate::kBlock;
-      if (b != last && (block_tris[b].empty() || block_tris[b].back() != i)) block_tris[b].push_back(i);
-      last = b;
-    }
-  }
-  for (uint32_t b = 0; b < nb; ++b) {
-    NormalUpdate::Block blk;
-    blk.first_vertex = b * NormalUpdate::kBlock;
-    blk.vertex_count = std::min<uint32_t>(NormalUpdate::kBlock, uint32_t(u.vertices.size()) - blk.first_vertex);
-    blk.first_triangle = uint32_t(u.block_corners.size());
-    blk.triangle_count = uint32_t(block_tris[b].size());
-    for (uint32_t i : block_tris[b]) {
+  std::vector<std::vector<uint32_t>> incident(u.vertices.size());  // entries of `triangles`
+  {
+    std::vector<uint32_t> entry(mesh.positions.size(), none);
+    for (uint32_t i = 0; i < u.vertices.size(); ++i) entry[u.vertices[i]] = i;
+    for (uint32_t i = 0; i < u.triangles.size(); ++i) {
       const Triangle& t = mesh.triangles[u.triangles[i]];
-      std::array<uint16_t, 3> slot;
-      for (int c = 0; c < 3; ++c) {
-        const uint32_t e = (u.corner_mask[i] & (1 << c)) ? entry[t[c]] : none;
-        slot[c] = e != none && e / NormalUpdate::kBlock == b ? uint16_t(e - blk.first_vertex) : uint16_t(NormalUpdate::kBlock);
-      }
-      u.block_corners.push_back(t);
-      u.block_slots.push_back(slot);
+      for (int c = 0; c < 3; ++c)
+        if (u.corner_mask[i] & (1 << c)) incident[entry[t[c]]].push_back(i);
     }
-    u.blocks.push_back(blk);
   }
+  std::vector<uint32_t> local_of(mesh.positions.size(), none), tri_block(u.triangles.size(), none);
+  std::vector<uint32_t> block_tris, fresh;
+  NormalUpdate::Block blk;
+  auto close_block = [&] {
+    if (blk.output_count == 0) return;
+    std::sort(block_tris.begin(), block_tris.end());
+    blk.first_triangle = uint32_t(u.block_triangles.size());
+    blk.triangle_count = uint32_t(block_tris.size());
+    for (uint32_t i : block_tris) {
+      const Triangle& t = mesh.triangles[u.triangles[i]];
+      u.block_triangles.push_back({uint16_t(local_of[t[0]]), uint16_t(local_of[t[1]]), uint16_t(local_of[t[2]])});
+    }
+    for (uint32_t j = blk.first_vertex; j < blk.first_vertex + blk.vertex_count; ++j) local_of[u.block_vertices[j]] = none;
+    u.blocks.push_back(blk);
+    blk = {};
+    blk.first_vertex = uint32_t(u.block_vertices.size());
+    blk.first_output = uint32_t(u.block_outputs.size());
+    block_tris.clear();
+  };
+  for (uint32_t k = 0; k < u.vertices.size(); ++k) {
+    // The local vertices this one would add.
+    fresh.clear();
+    for (uint32_t i : incident[k])
+      for (uint32_t v : mesh.triangles[u.triangles[i]])
+        if (local_of[v] == none && std::find(fresh.begin(), fresh.end(), v) == fresh.end()) fresh.push_back(v);
+    if (fresh.size() > NormalUpdate::kMaxBlockVertices) {  // too many neighbours for any block
+      u.blocks.clear(), u.block_vertices.clear(), u.block_outputs.clear(), u.block_triangles.clear();
+      return u;
+    }
+    if (blk.vertex_count + fresh.size() > NormalUpdate::kMaxBlockVertices) {
+      close_block();
+      --k;  // again, into the new block
+      continue;
+    }
+    for (uint32_t v : fresh) {
+      local_of[v] = blk.vertex_count++;
+      u.block_vertices.push_back(v);
+    }
+    u.block_outputs.push_back({uint16_t(local_of[u.vertices[k]]), u.vertices[k]});
+    ++blk.output_count;
+    const uint32_t this_block = uint32_t(u.blocks.size());
+    for (uint32_t i : incident[k])
+      if (tri_block[i] != this_block) tri_block[i] = this_block, block_tris.push_back(i);
+  }
+  close_block();
   return u;
 }
+
+namespace {
+
+// Four floats (x, y, z, 0) in one SSE register where there is SSE, the same
+// arithmetic in plain floats elsewhere: the blocked normal refresh's unit.
+// (Eigen's Vector4f::cross3 compiles, with GCC 12, to scalar pieces stored and
+// reloaded whole, a store-forwarding stall per triangle; measured 2x slower
+// than the triangle-list path, bench BM_NormalRefresh.)
+#if defined(__SSE2__)
+struct Float4 {
+  __m128 v = _mm_setzero_ps();
+  Float4() = default;
+  explicit Float4(__m128 m) : v(m) {}
+  explicit Float4(const Vec3& p) : v(_mm_set_ps(0.f, p.z(), p.y(), p.x())) {}
+  Float4 operator-(const Float4& o) const { return Float4(_mm_sub_ps(v, o.v)); }
+  Float4& operator+=(const Float4& o) { v = _mm_add_ps(v, o.v); return *this; }
+  // v / |v|, or +Z for a zero vector (compute_normals' rule).
+  Vec3 unit_or_z() const {
+    const __m128 sq = _mm_mul_ps(v, v);
+    const __m128 len2 = _mm_add_ps(_mm_add_ps(sq, _mm_shuffle_ps(sq, sq, _MM_SHUFFLE(3, 0, 2, 1))),
+                                   _mm_shuffle_ps(sq, sq, _MM_SHUFFLE(3, 1, 0, 2)));  // x²+y²+z² in lane 0
+    const __m128 len = _mm_sqrt_ps(_mm_shuffle_ps(len2, len2, 0));  // in every lane, w too
+    if (!(_mm_cvtss_f32(len) > 0)) return Vec3::UnitZ();
+    alignas(16) float f[4];
+    _mm_store_ps(f, _mm_div_ps(v, len));
+    return Vec3(f[0], f[1], f[2]);
+  }
+};
+// a × b = (a · b.yzx − a.yzx · b).yzx
+inline Float4 cross(const Float4& a, const Float4& b) {
+  const __m128 a_yzx = _mm_shuffle_ps(a.v, a.v, _MM_SHUFFLE(3, 0, 2, 1));
+  const __m128 b_yzx = _mm_shuffle_ps(b.v, b.v, _MM_SHUFFLE(3, 0, 2, 1));
+  const __m128 c = _mm_sub_ps(_mm_mul_ps(a.v, b_yzx), _mm_mul_ps(a_yzx, b.v));
+  return Float4(_mm_shuffle_ps(c, c, _MM_SHUFFLE(3, 0, 2, 1)));
+}
+#else
+struct Float4 {
+  float x = 0, y = 0, z = 0;
+  Float4() = default;
+  explicit Float4(const Vec3& p) : x(p.x()), y(p.y()), z(p.z()) {}
+  Float4 operator-(const Float4& o) const { return {x - o.x, y - o.y, z - o.z}; }
+  Float4& operator+=(const Float4& o) { x += o.x, y += o.y, z += o.z; return *this; }
+  Vec3 unit_or_z() const {
+    const Vec3 n(x, y, z);
+    const float len = n.norm();
+    return len > 0 ? Vec3(n / len) : Vec3(Vec3::UnitZ());
+  }
+ private:
+  Float4(float a, float b, float c) : x(a), y(b), z(c) {}
+  friend Float4 cross(const Float4& a, const Float4& b);
+};
+inline Float4 cross(const Float4& a, const Float4& b) {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+#endif
+
+}  // namespace
 
 void update_normals(Mesh& mesh, const NormalUpdate& u) {
   if (mesh.normals.size() != mesh.positions.size()) {
     compute_normals(mesh);
     return;
   }
-  // Runs every frame on the lid region: raw pointers and the face normal
-  // written out here so the compiler keeps it all in registers (the same
-  // arithmetic, in the same order, as compute_normals).
+  // Runs every frame on the lid region (the same face normals, summed in the
+  // same order, as compute_normals; the blocked path's vector cross product
+  // may round differently in the last bit).
   Vec3* __restrict normals = mesh.normals.data();
   const Vec3* __restrict p = mesh.positions.data();
   if (!u.blocks.empty()) {
-    // Per block: sum into a local buffer (slot kBlock takes the corners of
-    // other blocks and is thrown away), then normalise and write out.
-    std::array<Vec3, NormalUpdate::kBlock + 1> sum;
-    sum[NormalUpdate::kBlock] = Vec3::Zero();
-    const uint32_t* vertices = u.vertices.data();
+    // Per block: its vertices into a local array of 4-float vectors, the face
+    // normals summed into a local buffer (the sums of vertices the block does
+    // not own are partial and thrown away), then its own normals written out.
+    std::array<Float4, NormalUpdate::kMaxBlockVertices> q, sum;
     for (const NormalUpdate::Block& blk : u.blocks) {
-      for (uint32_t i = 0; i < blk.vertex_count; ++i) sum[i] = Vec3::Zero();
-      const Triangle* corners = u.block_corners.data() + blk.first_triangle;
-      const std::array<uint16_t, 3>* slots = u.block_slots.data() + blk.first_triangle;
+      const uint32_t* bv = u.block_vertices.data() + blk.first_vertex;
+      for (uint32_t j = 0; j < blk.vertex_count; ++j) {
+        q[j] = Float4(p[bv[j]]);
+        sum[j] = Float4();
+      }
+      const std::array<uint16_t, 3>* tri = u.block_triangles.data() + blk.first_triangle;
       for (uint32_t i = 0; i < blk.triangle_count; ++i) {
-        const Triangle& t = corners[i];
-        const Vec3& a = p[t[0]];
-        const Vec3 n = (p[t[1]] - a).cross(p[t[2]] - a);  // |n| = 2·area
-        sum[slots[i][0]] += n;
-        sum[slots[i][1]] += n;
-        sum[slots[i][2]] += n;
+        const Float4 a = q[tri[i][0]];
+        const Float4 n = cross(q[tri[i][1]] - a, q[tri[i][2]] - a);  // |n| = 2·area
+        sum[tri[i][0]] += n;
+        sum[tri[i][1]] += n;
+        sum[tri[i][2]] += n;
       }
-      for (uint32_t i = 0; i < blk.vertex_count; ++i) {
-        const float len = sum[i].norm();
-        normals[vertices[blk.first_vertex + i]] = len > 0 ? Vec3(sum[i] / len) : Vec3(Vec3::UnitZ());
-      }
+      const NormalUpdate::Output* out = u.block_outputs.data() + blk.first_output;
+      for (uint32_t j = 0; j < blk.output_count; ++j) normals[out[j].vertex] = sum[out[j].local].unit_or_z();
     }
     return;
   }

@@ -78,19 +78,29 @@ struct NormalUpdate {
   std::vector<uint32_t> vertices;   // the vertices whose normals are refreshed
   std::vector<uint32_t> triangles;  // every triangle touching one of them
   std::vector<uint8_t> corner_mask; // per entry of triangles: bit i set if corner i is refreshed
-  // The same work cut into blocks of at most kBlock consecutive entries of
-  // `vertices`, each with the triangles touching it (a triangle on a block
-  // boundary is in both), so update_normals sums each block in a small local
-  // buffer instead of through the whole mesh. Filled by make_normal_update;
-  // when empty, update_normals uses the three lists above.
-  static constexpr uint32_t kBlock = 1024;
+  // The same work cut into blocks, each a small local problem: a block's
+  // vertices (the refreshed ones it owns and every other corner of their
+  // triangles) are copied into a local array of 4-float vectors, its triangles
+  // name them by local index, and the sums stay in a local buffer, so the
+  // per-triangle work is aligned 4-wide vector arithmetic in L1 instead of
+  // scattered 12-byte accesses through the whole mesh. A refreshed vertex has
+  // all its triangles in its block (a triangle on a block boundary is in both).
+  // Filled by make_normal_update; when empty (a vertex with more than
+  // kMaxBlockVertices neighbours), update_normals uses the three lists above.
+  static constexpr uint32_t kMaxBlockVertices = 2048;
   struct Block {
-    uint32_t first_vertex = 0, vertex_count = 0;      // entries of `vertices`
-    uint32_t first_triangle = 0, triangle_count = 0;  // entries of block_corners / block_slots
+    uint32_t first_vertex = 0, vertex_count = 0;      // entries of block_vertices (local vertices)
+    uint32_t first_output = 0, output_count = 0;      // entries of block_outputs (refreshed vertices)
+    uint32_t first_triangle = 0, triangle_count = 0;  // entries of block_triangles
+  };
+  struct Output {
+    uint16_t local;   // entry of the block's vertices
+    uint32_t vertex;  // mesh vertex whose normal it is
   };
   std::vector<Block> blocks;
-  std::vector<Triangle> block_corners;              // a block triangle's corners (mesh vertices)
-  std::vector<std::array<uint16_t, 3>> block_slots; // each corner's entry within its block, kBlock if not in it
+  std::vector<uint32_t> block_vertices;                  // mesh vertex of each local vertex
+  std::vector<Output> block_outputs;                     // the block's refreshed vertices
+  std::vector<std::array<uint16_t, 3>> block_triangles;  // a triangle's corners as local vertices
 };
 // Builds the update for the vertices that move and their one-ring (whose normals
 // also change when a neighbour moves).
