@@ -166,25 +166,67 @@ void margins_after_gaze(const LidKernelData& K, LidMethod method, const GazeDriv
 }
 
 // Globe contact of entries [b, e), head frame (keep_lid_on_globe's equations,
-// through the same EyeballSurface).
-[[gnu::always_inline]] inline void contact_stage(const LidKernelData& K, const Eyeball& eye, const EyeballSurface& surface, float strength,
-                   size_t b, size_t e, float* __restrict x, float* __restrict y, float* __restrict z) {
+// through the same EyeballSurface: radius_along's arithmetic, written out per
+// model with the model chosen outside the loops). Three loops, so that the two
+// heavy ones vectorise: directions and the profile's table position, then the
+// table lookups alone (scalar loads: this compiler's x86 tuning makes no
+// gathers), then the push onto the surface. The sphere-and-cap model needs no
+// table and does the radius in the first loop.
+template <bool kMeasured>
+[[gnu::always_inline]] inline void contact_loop(const LidKernelData& K, const Eyeball& eye, const EyeballSurface& surface,
+                                                float strength, size_t b, size_t e, float* __restrict x, float* __restrict y,
+                                                float* __restrict z) {
   const float *cw = K.contact.data() + b, *keep = K.keep.data() + b;
   const size_t n = e - b;
   const float cx = eye.centre.x(), cy = eye.centre.y(), cz = eye.centre.z();
+  const float ax = surface.axis.x(), ay = surface.axis.y(), az = surface.axis.z();
+  constexpr int kLast = GlobeProfile::kSamples - 1;
+  const float o = surface.cornea_offset_mm, rc = surface.cornea_radius_mm, rs = surface.radius_mm;
+  alignas(64) float rr[kChunk], ux[kChunk], uy[kChunk], uz[kChunk], radius[kChunk], frac[kChunk];
+  alignas(64) int32_t slot[kChunk];
   for (size_t i = 0; i < n; ++i) {
-    const float w = strength * cw[i];
     const float qx = x[i] - cx, qy = y[i] - cy, qz = z[i] - cz;
     const float r = std::sqrt(qx * qx + qy * qy + qz * qz);
     const float inv = r > 1e-6f ? 1 / r : 0.f;
-    const Vec3 dir(qx * inv, qy * inv, qz * inv);
-    const float target = surface.radius_along(dir) + keep[i];
+    const float dx = qx * inv, dy = qy * inv, dz = qz * inv;
+    const float c = dx * ax + dy * ay + dz * az;
+    rr[i] = r, ux[i] = dx, uy[i] = dy, uz[i] = dz;
+    if constexpr (kMeasured) {  // GlobeProfile::at_half_chord's position
+      const float h = std::sqrt(std::max(0.f, 0.5f * (1.f - c)));
+      const float t = std::min(std::max(h, 0.f), 1.f) * float(kLast);
+      const int32_t k = std::min(int32_t(t), kLast - 1);
+      slot[i] = k;
+      frac[i] = t - float(k);
+    } else {  // the ray against the corneal sphere, or the sclera
+      const float bb = o * c;
+      const float disc = bb * bb - o * o + rc * rc;
+      const float t_cornea = disc >= 0 ? bb + std::sqrt(std::max(disc, 0.f)) : 0.f;
+      radius[i] = std::max(rs, t_cornea);
+    }
+  }
+  if constexpr (kMeasured) {
+    const float* table = surface.profile.radius_mm.data();
+    for (size_t i = 0; i < n; ++i) {
+      const int32_t k = slot[i];
+      radius[i] = table[k] + frac[i] * (table[k + 1] - table[k]);
+    }
+  }
+  for (size_t i = 0; i < n; ++i) {
+    const float w = strength * cw[i];
+    const float r = rr[i];
+    const float target = radius[i] + keep[i];
     const bool push = w > 0 && r > 1e-6f && r < target;
     const float nr = r + w * (target - r);
-    x[i] = push ? cx + nr * dir.x() : x[i];
-    y[i] = push ? cy + nr * dir.y() : y[i];
-    z[i] = push ? cz + nr * dir.z() : z[i];
+    x[i] = push ? cx + nr * ux[i] : x[i];
+    y[i] = push ? cy + nr * uy[i] : y[i];
+    z[i] = push ? cz + nr * uz[i] : z[i];
   }
+}
+
+[[gnu::always_inline]] inline void contact_stage(const LidKernelData& K, const Eyeball& eye, const EyeballSurface& surface, float strength,
+                   size_t b, size_t e, float* __restrict x, float* __restrict y, float* __restrict z) {
+  if (surface.measured) contact_loop<true>(K, eye, surface, strength, b, e, x, y, z);
+  else contact_loop<false>(K, eye, surface, strength, b, e, x, y, z);
 }
 
 }  // namespace
