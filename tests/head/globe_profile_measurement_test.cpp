@@ -45,7 +45,7 @@ TEST(GlobeProfileMeasurement, BuiltinGlobeReproducesSphereAndCorneaWithinTessell
     measured.profile = m->profile;
     const double limbus_deg = rad_to_deg(std::asin(0.5 * truth.cornea_diameter_mm / truth.radius_mm));
     double worst = 0;
-    for (const Vec3 g : {Vec3(Vec3::UnitZ()), gaze_direction(30, 0), gaze_direction(-20, -35)}) {
+    for (const Vec3& g : {Vec3(Vec3::UnitZ()), gaze_direction(30, 0), gaze_direction(-20, -35)}) {
       const Quat q = listing_rotation(truth.primary_direction, g);
       const EyeballSurface a = eyeball_surface(truth, g), b = eyeball_surface(measured, g);
       for (double theta = 0; theta <= 180; theta += 0.7)

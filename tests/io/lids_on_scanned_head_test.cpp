@@ -81,17 +81,20 @@ TEST(LidsOnScannedHead, ThesisCalibrationClearanceAndBlinkHoldOnIct) {
           const Vec3 dv = moved(v), dr = moved(root);
           float spread = 0;
           for (const auto* margin : {&eye.upper_margin, &eye.lower_margin})
-            for (size_t k = 0; k < margin->size(); ++k)
-              if ((*margin)[k] == root)
-                for (size_t n : {k - 1, k + 1})
-                  if (n < margin->size()) spread = std::max(spread, (moved((*margin)[n]) - dr).norm());
+            for (size_t k = 0; k < margin->size(); ++k) {
+              if ((*margin)[k] != root) continue;
+              for (size_t n : {k - 1, k + 1})
+                if (n < margin->size()) spread = std::max(spread, (moved((*margin)[n]) - dr).norm());
+            }
           worst = std::max(worst, double((dv - dr).norm() - spread));
           margin_travel = std::max(margin_travel, double(dr.norm()));
         }
       std::printf("[ICT, %s] blink 1 at +20°: lashes off their margin's motion by at most %+.3f mm beyond the "
                   "spread between neighbouring margin vertices (margin moves up to %.1f mm)\n",
                   lid_method_name(m), worst, margin_travel);
-      if (m != LidMethod::eyeball_only) EXPECT_GT(margin_travel, 3.0) << lid_method_name(m);
+      if (m != LidMethod::eyeball_only) {
+        EXPECT_GT(margin_travel, 3.0) << lid_method_name(m);
+      }
       EXPECT_LE(worst, 1e-3) << lid_method_name(m);
     }
     double worst = 1e9, worst_vs_rest = 1e9;
