@@ -128,11 +128,18 @@ Result<void> GlContext::make_current() {
   return {};
 }
 
+// OUR CHOICE: the context goes, the display stays initialised until the
+// process exits (as most EGL programs leave it). An EGL display is one per
+// platform and process, shared by every GlContext on it, and eglTerminate is
+// not reference-counted: terminating it here would pull it from under another
+// live context. Terminating it also made Mesa unload its driver, whose globals
+// still held the driver's allocations, which LeakSanitizer then reported as
+// leaks it could not attribute (the module was gone).
 GlContext::~GlContext() {
   if (display_) {
     eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     if (context_) eglDestroyContext(display_, static_cast<EGLContext>(context_));
-    eglTerminate(display_);
+    eglReleaseThread();
   }
 }
 
