@@ -75,6 +75,15 @@ if(TARGET palpebra_viewer)
                      -DOUT=${CMAKE_CURRENT_BINARY_DIR}/viewer_expression.png
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/render/run_viewer_expression.cmake)
     set_tests_properties(viewer_expression_screenshot PROPERTIES LABELS render TIMEOUT 300)
+    # Third-party, documented (README, "Sanitizers"): glfwTerminate closes the
+    # X display, on which libglvnd unloads Mesa's GLX driver; memory that the
+    # driver's globals still held then looks leaked, from a module that is
+    # gone, so LeakSanitizer can name no frame and no suppression can match.
+    # (With dlclose made a no-op by a preload, the same runs report no leak.)
+    # Leak checking is off for the viewer's processes only; ASan and UBSan
+    # stay on.
+    set_tests_properties(viewer_scripted_screenshot viewer_bad_head_is_an_error viewer_expression_screenshot
+                         PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
   else()
     message(STATUS "xvfb-run not found: the viewer test is skipped")
   endif()
