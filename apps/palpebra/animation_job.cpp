@@ -209,6 +209,7 @@ Result<void> write_animation_state_csv(const std::string& path, const Head& head
         row.eyes[size_t(e)] = {f.gaze.eye[size_t(e)].yaw_deg, f.gaze.eye[size_t(e)].pitch_deg, f.blink[size_t(e)],
                                m.upper_lid_mm, m.lower_lid_mm, m.aperture_mm};
       }
+      row.expression = f.expression;
       row.events = behaviour_event_names(f.events);
     }
   });

@@ -110,7 +110,7 @@ TEST(ExpressionOptions, AnimatedGlbHasNamedExpressionTargetsWithAnimatedWeights)
 
 // `animate --au` holds the expression over the whole clip: every frame's upper
 // lid sits 2-4 mm above the same frame without it (AU5 shifts the gaze-driven
-// lid); a bad --emotion writes nothing.
+// lid), the state CSV's AU columns say so, and a bad --emotion writes nothing.
 TEST(ExpressionOptions, AnimateHoldsTheExpressionOverTheClip) {
   const std::string spec = std::string(PALPEBRA_TEST_DATA_DIR) + "/behaviour/short.toml";
   const fs::path a = palpebra::test::cli_scratch("expr_plain_" + std::to_string(::getpid()) + ".csv");
@@ -137,6 +137,23 @@ TEST(ExpressionOptions, AnimateHoldsTheExpressionOverTheClip) {
     const double rise = std::stod(rb[i][4]) - std::stod(ra[i][4]);
     EXPECT_GT(rise, 2.0) << "row " << i;
     EXPECT_LT(rise, 4.0) << "row " << i;
+  }
+  // The state CSV carries the frame's action units per side (state_csv.hpp):
+  // AU5 at 1 on both sides with --au 5:1, every AU at 0 without it.
+  const auto col = [&](const std::string& name) {
+    const auto it = std::find(ra[0].begin(), ra[0].end(), name);
+    return it == ra[0].end() ? size_t(0) : size_t(it - ra[0].begin());
+  };
+  ASSERT_EQ(rb[0], ra[0]);
+  ASSERT_NE(col("left_au5"), 0u);
+  ASSERT_NE(col("right_au46"), 0u);
+  EXPECT_EQ(ra[0].back(), "events");
+  EXPECT_EQ(col("right_au1"), col("left_au1") + 10);  // ten AUs per side
+  for (size_t i = 1; i < ra.size(); ++i) {
+    EXPECT_DOUBLE_EQ(std::stod(rb[i][col("left_au5")]), 1.0) << "row " << i;
+    EXPECT_DOUBLE_EQ(std::stod(rb[i][col("right_au5")]), 1.0) << "row " << i;
+    EXPECT_DOUBLE_EQ(std::stod(rb[i][col("left_au7")]), 0.0) << "row " << i;
+    EXPECT_DOUBLE_EQ(std::stod(ra[i][col("left_au5")]), 0.0) << "row " << i;
   }
   const fs::path c = palpebra::test::cli_scratch("expr_bad_" + std::to_string(::getpid()) + ".csv");
   const auto bad = run_cli("animate --spec '" + spec + "' --emotion joy --csv '" + c.string() + "'");

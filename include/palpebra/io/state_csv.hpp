@@ -2,7 +2,10 @@
 //
 // Columns: t_s, then per eye (left, right): yaw_deg, pitch_deg, blink,
 // upper_lid_mm, lower_lid_mm, aperture_mm (as `pose --json` measures them), then
-// events ("saccade|blink", empty when nothing started in that frame).
+// per side (left, right) the expression's action-unit intensities in [0, 1]
+// (left_au1, left_au2, left_au4, left_au5, left_au6, left_au7, left_au9,
+// left_au43, left_au45, left_au46, then right_au1 ...; docs/expressions.md),
+// then events ("saccade|blink", empty when nothing started in that frame).
 #pragma once
 
 #include <array>
@@ -11,6 +14,7 @@
 #include <vector>
 
 #include "palpebra/error.hpp"
+#include "palpebra/expressions/expression_state.hpp"
 
 namespace palpebra::io {
 
@@ -21,6 +25,7 @@ struct StateRow {
     double upper_lid_mm = 0, lower_lid_mm = 0, aperture_mm = 0;
   };
   std::array<Eye, 2> eyes;  // left, right
+  Expression expression;    // the frame's action units, per side
   std::string events;
 };
 
