@@ -58,6 +58,45 @@ TEST(Normals, UnitAndFiniteAtBothEndsOfTheFloatRange) {
   }
 }
 
+// Contract: the blocked refresh (blocks of at most kMaxBlockVertices local
+// vertices, a refreshed vertex with all its triangles in its block) gives the
+// full recomputation's normals when the region spans many blocks, and a vertex
+// with more neighbours than a block holds falls back to the triangle lists,
+// with the same normals.
+TEST(Normals, BlockedRefreshOverManyBlocksAndHighValenceFallbackMatchFullRecompute) {
+  Mesh m = grid(120);  // 14,641 vertices
+  std::vector<uint32_t> moving;
+  for (uint32_t v = 0; v < m.positions.size(); v += 2) moving.push_back(v);
+  const NormalUpdate u = make_normal_update(m, moving);
+  ASSERT_GT(u.blocks.size(), 3u);
+  for (const NormalUpdate::Block& b : u.blocks) EXPECT_LE(b.vertex_count, NormalUpdate::kMaxBlockVertices);
+  compute_normals(m);
+  for (uint32_t v : moving) m.positions[v].z() += 0.3f * std::sin(0.37f * float(v));
+  update_normals(m, u);
+  Mesh full = m;
+  compute_normals(full);
+  for (size_t v = 0; v < m.positions.size(); ++v) ASSERT_LT((m.normals[v] - full.normals[v]).norm(), 1e-5f) << v;
+
+  // A fan of 3,000 triangles around one apex: its one-ring exceeds any block.
+  Mesh fan;
+  const uint32_t n = 3000;
+  fan.positions.emplace_back(0.f, 0.f, 1.f);
+  for (uint32_t i = 0; i < n; ++i) {
+    const float a = 6.2831853f * float(i) / float(n);
+    fan.positions.emplace_back(std::cos(a), std::sin(a), 0.f);
+  }
+  for (uint32_t i = 0; i < n; ++i) fan.triangles.push_back({0, 1 + i, 1 + (i + 1) % n});
+  compute_normals(fan);
+  const std::vector<uint32_t> apex = {0};
+  const NormalUpdate f = make_normal_update(fan, apex);
+  EXPECT_TRUE(f.blocks.empty());
+  fan.positions[0].z() = 2.f;
+  update_normals(fan, f);
+  Mesh fan_full = fan;
+  compute_normals(fan_full);
+  for (size_t v = 0; v < fan.positions.size(); ++v) ASSERT_LT((fan.normals[v] - fan_full.normals[v]).norm(), 1e-5f) << v;
+}
+
 TEST(MeshValidation, ReportsOutOfRangeIndicesAndNonFiniteCoordinates) {
   Mesh m = grid(2);
   EXPECT_EQ(validate_mesh(m), "");
