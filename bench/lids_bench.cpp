@@ -88,7 +88,8 @@ void BM_MemcpyTouched(benchmark::State& state) {
 BENCHMARK(BM_MemcpyTouched)->Arg(0)->Arg(1)->ArgName("ict")->Unit(benchmark::kMicrosecond);
 
 // The normal refresh alone, after a palpebra pose (gaze 15° up, blink 0.5),
-// over the vertices the palpebra method touches and their one-ring: the
+// over the lid vertices the palpebra method touches and their one-ring (what
+// pose() refreshes): the
 // blocked path update_normals takes (local 4-float copies, aligned vector
 // arithmetic) against the plain triangle-list path over the same
 // NormalUpdate with its blocks removed. Arguments: head, blocked (1) or not.
@@ -96,7 +97,15 @@ void BM_NormalRefresh(benchmark::State& state) {
   BenchHead* h;
   if (!need(state, h)) return;
   const EyelidEngine& engine = h->engine(LidMethod::palpebra);
-  NormalUpdate u = make_normal_update(h->head.mesh, engine.touched_without_expression());
+  // The vertices whose normals pose() refreshes: the touched ones less the
+  // globes (whose normals turn with them).
+  std::vector<char> globe(h->head.mesh.positions.size(), 0);
+  for (const EyeRig& e : h->head.rig.eyes)
+    for (uint32_t v : e.eyeball.vertices) globe[v] = 1;
+  std::vector<uint32_t> lid;
+  for (uint32_t v : engine.touched_without_expression())
+    if (!globe[v]) lid.push_back(v);
+  NormalUpdate u = make_normal_update(h->head.mesh, lid);
   if (state.range(1) == 0) u.blocks.clear();
   Mesh m = h->head.mesh;
   LidState s;
