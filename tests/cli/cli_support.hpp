@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -49,6 +50,35 @@ inline CliRun run_cli(const std::string& args) {
   r.err = slurp(err);
   std::filesystem::remove(err);
   return r;
+}
+
+// The Khronos glTF Validator (scripts/validate-gltf.mjs, npm gltf-validator in
+// tools/) on one file. `skip` says why it cannot run (empty when it ran);
+// `report` is its first output line, a JSON object with "errors" and
+// "warnings"; `output` all it printed.
+struct GltfValidation {
+  std::string skip;
+  int exit_code = -1;
+  std::string report, output;
+};
+
+inline GltfValidation validate_gltf(const std::filesystem::path& file) {
+  GltfValidation v;
+  const std::filesystem::path src = PALPEBRA_SOURCE_DIR;
+  if (!std::filesystem::exists(src / "tools/node_modules/gltf-validator") ||
+      std::system("node --version >/dev/null 2>&1") != 0) {
+    v.skip = "gltf-validator not installed (scripts/install-deps.sh installs it into tools/)";
+    return v;
+  }
+  const std::string cmd = "node '" + (src / "scripts/validate-gltf.mjs").string() + "' '" + file.string() + "'";
+  FILE* p = ::popen(cmd.c_str(), "r");
+  if (!p) return v;
+  std::array<char, 4096> buf;
+  for (size_t n; (n = std::fread(buf.data(), 1, buf.size(), p)) > 0;) v.output.append(buf.data(), n);
+  const int status = ::pclose(p);
+  v.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  v.report = v.output.substr(0, v.output.find('\n'));
+  return v;
 }
 
 }  // namespace palpebra::test

@@ -91,21 +91,12 @@ TEST(ExpressionOptions, AnimatedGlbHasNamedExpressionTargetsWithAnimatedWeights)
   EXPECT_NEAR(anim->weights[30][inner], 0.0, 0.1);
 
   // The Khronos glTF Validator: 0 errors and 0 warnings.
-  const fs::path validator = fs::path(PALPEBRA_SOURCE_DIR) / "scripts/validate-gltf.mjs";
-  const fs::path module = fs::path(PALPEBRA_SOURCE_DIR) / "tools/node_modules/gltf-validator";
-  if (!fs::exists(module) || std::system("node --version >/dev/null 2>&1") != 0)
-    GTEST_SKIP() << "gltf-validator not installed (scripts/install-deps.sh installs it into tools/)";
-  const std::string cmd = "node '" + validator.string() + "' '" + glb.string() + "'";
-  FILE* p = ::popen(cmd.c_str(), "r");
-  ASSERT_NE(p, nullptr);
-  std::string out;
-  char buf[4096];
-  for (size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) out.append(buf, n);
-  const int status = ::pclose(p);
-  ASSERT_EQ(WEXITSTATUS(status), 0) << out;
-  const auto j = nlohmann::json::parse(out.substr(0, out.find('\n')));
-  EXPECT_EQ(j["errors"], 0) << out;
-  EXPECT_EQ(j["warnings"], 0) << out;
+  const auto v = palpebra::test::validate_gltf(glb);
+  if (!v.skip.empty()) GTEST_SKIP() << v.skip;
+  ASSERT_EQ(v.exit_code, 0) << v.output;
+  const auto j = nlohmann::json::parse(v.report);
+  EXPECT_EQ(j["errors"], 0) << v.output;
+  EXPECT_EQ(j["warnings"], 0) << v.output;
 }
 
 // `animate --au` holds the expression over the whole clip: every frame's upper

@@ -7,32 +7,17 @@
 #include <filesystem>
 #include <memory>
 
+#include "ict_head.hpp"
+
 #include "palpebra/expressions/emotion.hpp"
-#include "palpebra/head/auto_rig.hpp"
-#include "palpebra/io/mesh_file.hpp"
 #include "palpebra/lids/eyelid_engine.hpp"
 #include "palpebra/lids/lid_measurements.hpp"
 
 using namespace palpebra;
 
 namespace {
-const std::filesystem::path kIct = std::filesystem::path(PALPEBRA_SHARED_DIR) / "assets/ict-facekit/generic_neutral_mesh.obj";
-
-const Head* ict_head() {
-  static const std::unique_ptr<Head> head = []() -> std::unique_ptr<Head> {
-    io::MeshLoadOptions o;
-    o.units = io::Units::cm;
-    auto mesh = io::load_mesh(kIct, o);
-    if (!mesh) return nullptr;
-    auto h = std::make_unique<Head>();
-    h->mesh = std::move(*mesh);
-    auto rig = auto_rig(h->mesh);
-    if (!rig) return nullptr;
-    h->rig = *rig;
-    return h;
-  }();
-  return head.get();
-}
+const std::filesystem::path& kIct = test::kIctHead;
+const Head* ict_head() { return test::rigged_ict_head(); }
 }  // namespace
 
 TEST(IctExpressions, Au5WidensAndAu7NarrowsTheScannedEye) {
