@@ -23,9 +23,7 @@ jobs=${PALPEBRA_FUZZ_JOBS:-2}
 workdir=${PALPEBRA_FUZZ_WORK:-build/fuzz/work}  # a long run beside CI's: its own folder
 
 if [ -z "${PALPEBRA_FUZZ_NO_BUILD:-}" ]; then
-  bash scripts/install-deps.sh >/dev/null
-  cmake --preset fuzz >/dev/null
-  cmake --build --preset fuzz -j2
+  bash scripts/build.sh fuzz
 fi
 
 # Seeds from the project's own test files, by format.

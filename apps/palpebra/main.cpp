@@ -3,10 +3,44 @@
 #include <cstdlib>
 #include <exception>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "commands.hpp"
 #include "palpebra/io/load_limits.hpp"
+
+namespace {
+
+// The first word on the command line that is not an option (nor --limit's
+// value): the subcommand the user asked for, or "" when there is none.
+std::string requested_command(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view arg = argv[i];
+    if (arg == "--limit") {
+      ++i;  // its value follows
+      continue;
+    }
+    if (!arg.empty() && arg[0] == '-') continue;
+    return std::string(arg);
+  }
+  return {};
+}
+
+// Contract (issue #16): an unknown subcommand is named, with the list of the
+// commands, instead of CLI11's "A subcommand is required".
+bool is_unknown_command(const CLI::App& app, const std::string& word) {
+  if (word.empty()) return false;
+  for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))
+    if (sub->check_name(word)) return false;
+  std::string names;
+  for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))
+    names += (names.empty() ? "" : ", ") + sub->get_name();
+  std::fprintf(stderr, "palpebra: error: unknown command '%s'; the commands are: %s (palpebra --help)\n",
+               word.c_str(), names.c_str());
+  return true;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"palpebra: gaze in, living eyes out. Eyeballs and eyelids animated together."};
@@ -30,6 +64,7 @@ int main(int argc, char** argv) {
   palpebra::cli::add_demo_command(app, run);
   palpebra::cli::add_evaluate_command(app, run);
   palpebra::cli::add_bench_command(app, run);
+  if (is_unknown_command(app, requested_command(argc, argv))) return 2;
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -14,7 +14,12 @@ Result<void> write_file_atomically(const fs::path& path, const std::function<Res
   std::error_code ec;
   if (!fs::is_directory(dir, ec))
     return Error{path.string() + ": cannot write: folder '" + dir.string() + "' does not exist"};
-  const fs::path tmp = dir / ("." + path.filename().string() + ".tmp" + std::to_string(::getpid()));
+  // Built by appending: GCC 12 warns a false -Wrestrict on "." + std::string&& (its PR 105651).
+  std::string tmp_name = ".";
+  tmp_name += path.filename().string();
+  tmp_name += ".tmp";
+  tmp_name += std::to_string(::getpid());
+  const fs::path tmp = dir / tmp_name;
   Result<void> result;
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);

@@ -56,7 +56,10 @@ void check_table_bounds(const ContractionTable& t, const std::string& field) {
       throw Failure(field + ": k_min and k_max: expected numbers within ±" + std::to_string(int(kMaxContraction)) +
                     ", got " + g(k));
   for (size_t i = 0; i < t.pitch_deg.size(); ++i) {
-    const std::string row = "[" + std::to_string(i) + "]";
+    // Built by appending: GCC 12 warns a false -Wrestrict on "[" + std::string&& (its PR 105651).
+    std::string row = "[";
+    row += std::to_string(i);
+    row += ']';
     if (std::abs(t.pitch_deg[i]) > 90)
       throw Failure(field + ".pitch_deg" + row + ": expected an eye angle within ±90°, got " + std::to_string(t.pitch_deg[i]));
     if (i < t.contraction.size() && std::abs(t.contraction[i]) > kMaxContraction)

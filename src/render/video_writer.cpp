@@ -52,8 +52,17 @@ Result<std::unique_ptr<VideoWriter>> VideoWriter::open(const std::filesystem::pa
   w->height_ = height;
   const std::filesystem::path dir = path.parent_path().empty() ? "." : path.parent_path();
   const std::string ext = path.extension().empty() ? ".mp4" : path.extension().string();
-  w->temp_ = dir / ("." + path.stem().string() + ".partial-" + std::to_string(::getpid()) + ext);
-  w->log_ = dir / ("." + path.stem().string() + ".ffmpeg-" + std::to_string(::getpid()) + ".log");
+  // Names built by appending: GCC 12 warns a false -Wrestrict on "." + std::string&& (its PR 105651).
+  const auto hidden = [&](const char* kind, const std::string& extension) {
+    std::string name = ".";
+    name += path.stem().string();
+    name += kind;
+    name += std::to_string(::getpid());
+    name += extension;
+    return dir / name;
+  };
+  w->temp_ = hidden(".partial-", ext);
+  w->log_ = hidden(".ffmpeg-", ".log");
   // Writes to a pipe whose reader died must fail with EPIPE, not kill us.
   struct sigaction old {};
   sigaction(SIGPIPE, nullptr, &old);

@@ -32,7 +32,13 @@ inline const std::filesystem::path kIctHeadFile =
     std::filesystem::path(PALPEBRA_SHARED_DIR) / "assets/ict-facekit/generic_neutral_mesh.obj";
 
 // A path quoted for the shell command line run_cli builds.
-inline std::string shell_quoted(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
+// (Appended piecewise: GCC 12 warns a false -Wrestrict on "'" + s + "'", its PR 105651.)
+inline std::string shell_quoted(const std::filesystem::path& p) {
+  std::string quoted = "'";
+  quoted += p.string();
+  quoted += '\'';
+  return quoted;
+}
 
 inline std::string slurp(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);

@@ -9,7 +9,8 @@
 //  - resident memory (/proc/self/statm) stays flat after warm-up, within 1 MB;
 //  - the same seed gives the same final state bit for bit (a second behaviour
 //    engine runs in lockstep and the final pose is repeated into a fresh mesh).
-// Under AddressSanitizer (the asan preset, ~5x slower) the same test simulates
+// Under AddressSanitizer (the asan preset, ~5x slower), or in the short form
+// (PALPEBRA_TEST_SHORT=1, tests/short_mode.hpp), the same test simulates
 // 3 minutes (10,800 frames) with the same contracts.
 // Frame timing (no frame over 10x the median) is measured by `palpebra bench`
 // (soak_jitter), not here: a timed test would fail on a loaded machine.
@@ -29,14 +30,16 @@
 #include "palpebra/geometry/vec.hpp"
 #include "palpebra/head/builtin_head.hpp"
 #include "palpebra/lids/eyelid_engine.hpp"
+#include "short_mode.hpp"
 
 namespace palpebra {
 namespace {
 
+// 1 hour at 60 fps; 3 minutes under ASan or in the short form (short_mode.hpp).
 #if defined(__SANITIZE_ADDRESS__)
-constexpr long long kFrames = 3 * 60 * 60;  // 3 minutes at 60 fps under ASan
+const long long kFrames = 3 * 60 * 60;
 #else
-constexpr long long kFrames = 60 * 60 * 60;  // 1 hour at 60 fps
+const long long kFrames = test::short_mode() ? 3 * 60 * 60 : 60 * 60 * 60;
 #endif
 constexpr double kFps = 60;
 constexpr long long kWarmUpFrames = 1800;  // 30 s: every code path has run and allocated once
