@@ -229,7 +229,8 @@ Result<void> write_animation_livelink(const std::string& path, const Animation& 
   for (const FrameState& f : anim.frames) rec.samples.push_back(io::GazeSample{f.t_s, f.gaze, f.blink});
   // Timecodes on Live Link Face's 60 fps base with sub-frame thousandths, whatever
   // the clip's rate: `animate --livelink` (default --livelink-fps 60) reads the
-  // times back.
+  // times back. Rotations in Live Link Face's own convention (pitch + down, yaw +
+  // toward the subject's right), eyeLook* curves agreeing with them.
   return io::write_livelink_csv(path, rec);
 }
 

@@ -21,6 +21,8 @@ struct AnimateOptions {
   RenderOptions render;
   std::string spec, gaze, livelink;
   double livelink_fps = 60;
+  std::string livelink_convention = "auto";  // device | flipped | auto (io/livelink_csv.hpp)
+  std::string livelink_blink_dip = "hold";   // hold | keep
   std::string method = "palpebra";
   std::string calibration, targets = "thesis";
   std::string out, video, frames, csv, livelink_out;
@@ -87,7 +89,24 @@ int run_animate(const AnimateOptions& o) {
   } else {
     Result<io::LiveLinkCapture> cap = io::read_livelink_csv(o.livelink, o.livelink_fps);
     if (!cap) return fail(cap.error().message);
-    Result<Animation> a = from_recording(o.livelink, io::gaze_from_livelink(*cap), o);
+    io::LiveLinkImportOptions import;
+    import.convention = o.livelink_convention == "device"    ? io::LiveLinkConvention::device
+                        : o.livelink_convention == "flipped" ? io::LiveLinkConvention::flipped
+                                                             : io::LiveLinkConvention::automatic;
+    import.blink_dip = o.livelink_blink_dip == "keep" ? io::BlinkDip::keep : io::BlinkDip::hold;
+    const io::LiveLinkGaze gaze = io::import_livelink_gaze(*cap, import);
+    // The cross-check's findings (rotations against the eyeLook* curves), then what was done.
+    for (const std::string& w : gaze.warnings)
+      std::fprintf(stderr, "palpebra animate: warning: %s: %s\n", o.livelink.c_str(), w.c_str());
+    if (gaze.from_curves)
+      std::fprintf(stderr, "palpebra animate: %s: no eye rotations; gaze from the eyeLook* curves at 30° full scale\n",
+                   o.livelink.c_str());
+    if (gaze.held_blinks)
+      std::fprintf(stderr,
+                   "palpebra animate: %s: gaze held through %zu blink span%s (the tracker's blink dip; "
+                   "--livelink-blink-dip keep keeps it)\n",
+                   o.livelink.c_str(), gaze.held_blinks, gaze.held_blinks == 1 ? "" : "s");
+    Result<Animation> a = from_recording(o.livelink, gaze.recording, o);
     if (!a) return fail(a.error().message);
     anim = std::move(*a);
   }
@@ -148,6 +167,17 @@ void add_animate_command(CLI::App& app, Runner& run) {
   sub->add_option("--gaze", o->gaze, "gaze CSV: t_s,yaw_deg,pitch_deg[,yaw_r_deg,pitch_r_deg][,blink]");
   sub->add_option("--livelink", o->livelink, "Live Link Face CSV capture");
   sub->add_option("--livelink-fps", o->livelink_fps, "timecode frame rate of the Live Link capture (--livelink-out writes on a 60 fps base)")->capture_default_str();
+  sub->add_option("--livelink-convention", o->livelink_convention,
+                  "how the capture's eye rotations turn: device (Live Link Face's: pitch + down, yaw + toward the "
+                  "subject's right), flipped (both the other way), auto (follow the eyeLook* curves where decisive, "
+                  "else device)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"device", "flipped", "auto"}));
+  sub->add_option("--livelink-blink-dip", o->livelink_blink_dip,
+                  "the tracker's downward gaze during blinks: hold (gaze held through each blink, EyeBlink > 0.5 "
+                  "widened by 30 ms) or keep")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"hold", "keep"}));
   sub->add_option("--method", o->method, "lid method: " + lid_method_list())->capture_default_str();
   sub->add_option("--calibration", o->calibration, "calibration tables from `palpebra calibrate --out`");
   sub->add_option("--targets", o->targets, "targets to calibrate on the fly")->capture_default_str();
@@ -166,7 +196,9 @@ void add_animate_command(CLI::App& app, Runner& run) {
   sub->add_option("--video", o->video, "MP4 video (H.264)");
   sub->add_option("--frames", o->frames, "PNG frames (frame_00000.png, ...) into this folder");
   sub->add_option("--csv", o->csv, "state CSV, one row per frame");
-  sub->add_option("--livelink-out", o->livelink_out, "Live Link Face CSV of the eye curves and rotations");
+  sub->add_option("--livelink-out", o->livelink_out,
+                  "Live Link Face CSV of the eye curves and rotations (device convention: pitch + down, yaw + toward "
+                  "the subject's right)");
   sub->callback([o, &run] { run = [o] { return run_animate(*o); }; });
 }
 

@@ -11,6 +11,8 @@
 #include "csv_table.hpp"
 #include "palpebra/geometry/vec.hpp"
 #include "palpebra/io/atomic_file.hpp"
+#include "palpebra/io/blink_gaze_hold.hpp"
+#include "palpebra/io/livelink_cross_check.hpp"
 
 namespace palpebra::io {
 
@@ -26,14 +28,35 @@ const std::array<const char*, 61> kLiveLinkColumns = {
     "CheekSquintRight", "NoseSneerLeft", "NoseSneerRight", "TongueOut", "HeadYaw", "HeadPitch", "HeadRoll",
     "LeftEyeYaw", "LeftEyePitch", "LeftEyeRoll", "RightEyeYaw", "RightEyePitch", "RightEyeRoll"};
 
+int livelink_column_index(std::string_view name) {
+  for (size_t i = 0; i < kLiveLinkColumns.size(); ++i)
+    if (std::string_view(kLiveLinkColumns[i]) == name) return int(i);
+  return -1;
+}
+
 namespace {
 
 constexpr double kLookFullScaleDeg = 30.0;  // eyeLook* weight 1 at 30° (documented in the header)
 
-int column_index(const char* name) {
-  for (size_t i = 0; i < kLiveLinkColumns.size(); ++i)
-    if (std::string_view(kLiveLinkColumns[i]) == name) return int(i);
-  return -1;
+int column_index(std::string_view name) { return livelink_column_index(name); }
+
+constexpr const char* kRotations[] = {"LeftEyeYaw", "LeftEyePitch", "RightEyeYaw", "RightEyePitch"};
+constexpr const char* kCurves[] = {"EyeLookDownLeft",  "EyeLookInLeft",  "EyeLookOutLeft",  "EyeLookUpLeft",
+                                   "EyeLookDownRight", "EyeLookInRight", "EyeLookOutRight", "EyeLookUpRight"};
+
+bool has_all(const LiveLinkCapture& cap, const auto& names) {
+  for (const char* n : names)
+    if (cap.absent[size_t(column_index(n))]) return false;
+  return true;
+}
+bool has_rotations(const LiveLinkCapture& cap) { return has_all(cap, kRotations); }
+bool has_curves(const LiveLinkCapture& cap) { return has_all(cap, kCurves); }
+
+// The first of `names` the capture lacks.
+const char* first_absent(const LiveLinkCapture& cap, const auto& names) {
+  for (const char* n : names)
+    if (cap.absent[size_t(column_index(n))]) return n;
+  return nullptr;
 }
 
 // HH:MM:SS:FF[.fff] -> seconds at fps.
@@ -80,13 +103,19 @@ Result<LiveLinkCapture> from_table(const csv::Table& t, double fps) {
   if (t.header.empty() || t.header[0] != "Timecode")
     return Error{head + "expected a Live Link Face header starting with 'Timecode,BlendShapeCount,EyeBlinkLeft'"};
   std::vector<int> map(t.header.size(), -1);  // file column -> kLiveLinkColumns index
-  for (size_t c = 2; c < t.header.size(); ++c) map[c] = column_index(std::string(t.header[c]).c_str());
-  for (const char* needed : {"EyeBlinkLeft", "EyeBlinkRight", "LeftEyeYaw", "LeftEyePitch", "RightEyeYaw", "RightEyePitch"})
-    if (std::find(t.header.begin(), t.header.end(), needed) == t.header.end())
-      return Error{head + "missing column '" + std::string(needed) + "'"};
-  if (t.rows.empty()) return Error{t.name + ": no frames after the header"};
+  for (size_t c = 2; c < t.header.size(); ++c) map[c] = column_index(t.header[c]);
   LiveLinkCapture cap;
   cap.fps = fps;
+  cap.absent.fill(true);
+  for (int m : map)
+    if (m >= 0) cap.absent[size_t(m)] = false;
+  constexpr const char* kBlinks[] = {"EyeBlinkLeft", "EyeBlinkRight"};
+  if (const char* m = first_absent(cap, kBlinks)) return Error{head + "missing column '" + m + "'"};
+  if (!has_rotations(cap) && !has_curves(cap))
+    return Error{head + "missing column '" + first_absent(cap, kRotations) + "' and '" + first_absent(cap, kCurves) +
+                 "': expected the four eye rotations (LeftEyeYaw, LeftEyePitch, RightEyeYaw, RightEyePitch) or the "
+                 "eight eyeLook* curves (EyeLook{Down,In,Out,Up}{Left,Right})"};
+  if (t.rows.empty()) return Error{t.name + ": no frames after the header"};
   double t0 = 0;
   for (const csv::Row& r : t.rows) {
     const std::string at = t.name + ":" + std::to_string(r.line) + ": ";
@@ -145,26 +174,44 @@ std::array<float, 4> eye_look_weights(Side side, const EyeAngles& a) {
           clamp01(-toward_nose / kLookFullScaleDeg), clamp01(a.pitch_deg / kLookFullScaleDeg)};
 }
 
-GazeRecording gaze_from_livelink(const LiveLinkCapture& cap) {
+LiveLinkGaze import_livelink_gaze(const LiveLinkCapture& cap, const LiveLinkImportOptions& options) {
   const int yaw_l = column_index("LeftEyeYaw"), pitch_l = column_index("LeftEyePitch");
   const int yaw_r = column_index("RightEyeYaw"), pitch_r = column_index("RightEyePitch");
   const int blink_l = column_index("EyeBlinkLeft"), blink_r = column_index("EyeBlinkRight");
+  LiveLinkGaze out;
   bool rotations = false;
-  for (const LiveLinkFrame& f : cap.frames)
-    for (int c : {yaw_l, pitch_l, yaw_r, pitch_r}) rotations |= f.values[size_t(c)] != 0;
-  GazeRecording rec;
+  if (has_rotations(cap))
+    for (const LiveLinkFrame& f : cap.frames)
+      for (int c : {yaw_l, pitch_l, yaw_r, pitch_r}) rotations |= f.values[size_t(c)] != 0;
+  out.from_curves = !rotations;
+  // Device -> palpebra: pitch + down becomes + up, yaw + toward the subject's
+  // right becomes + toward the left; a flipped axis is palpebra's already.
+  double pitch_sign = -1, yaw_sign = -1;
+  if (rotations) {
+    if (has_curves(cap)) {
+      LiveLinkCrossCheck check = cross_check_livelink(cap, options.convention);
+      out.pitch_flipped = check.flip_pitch;
+      out.yaw_flipped = check.flip_yaw;
+      out.warnings = std::move(check.warnings);
+    } else {
+      out.pitch_flipped = out.yaw_flipped = options.convention == LiveLinkConvention::flipped;
+    }
+    if (out.pitch_flipped) pitch_sign = 1;
+    if (out.yaw_flipped) yaw_sign = 1;
+  }
+  GazeRecording& rec = out.recording;
   rec.has_blink = true;
   for (const LiveLinkFrame& f : cap.frames) {
     GazeSample s;
     s.t_s = f.t_s;
     if (rotations) {
-      s.gaze.eye[0] = {rad_to_deg(f.values[size_t(yaw_l)]), rad_to_deg(f.values[size_t(pitch_l)])};
-      s.gaze.eye[1] = {rad_to_deg(f.values[size_t(yaw_r)]), rad_to_deg(f.values[size_t(pitch_r)])};
+      s.gaze.eye[0] = {yaw_sign * rad_to_deg(f.values[size_t(yaw_l)]), pitch_sign * rad_to_deg(f.values[size_t(pitch_l)])};
+      s.gaze.eye[1] = {yaw_sign * rad_to_deg(f.values[size_t(yaw_r)]), pitch_sign * rad_to_deg(f.values[size_t(pitch_r)])};
     } else {
-      // Inverse of eye_look_weights.
+      // Inverse of eye_look_weights (30° full scale).
       for (int e = 0; e < 2; ++e) {
         const std::string suffix = e == 0 ? "Left" : "Right";
-        auto w = [&](const char* base) { return double(f.values[size_t(column_index((base + suffix).c_str()))]); };
+        auto w = [&](const char* base) { return double(f.values[size_t(column_index(base + suffix))]); };
         const double toward_nose = (w("EyeLookIn") - w("EyeLookOut")) * kLookFullScaleDeg;
         s.gaze.eye[e].yaw_deg = e == 0 ? -toward_nose : toward_nose;
         s.gaze.eye[e].pitch_deg = (w("EyeLookUp") - w("EyeLookDown")) * kLookFullScaleDeg;
@@ -173,7 +220,12 @@ GazeRecording gaze_from_livelink(const LiveLinkCapture& cap) {
     s.blink = {std::clamp<double>(f.values[size_t(blink_l)], 0, 1), std::clamp<double>(f.values[size_t(blink_r)], 0, 1)};
     rec.samples.push_back(s);
   }
-  return rec;
+  if (options.blink_dip == BlinkDip::hold) out.held_blinks = hold_gaze_through_blinks(rec);
+  return out;
+}
+
+GazeRecording gaze_from_livelink(const LiveLinkCapture& cap, const LiveLinkImportOptions& options) {
+  return import_livelink_gaze(cap, options).recording;
 }
 
 Result<void> write_livelink_csv(const std::filesystem::path& path, const GazeRecording& rec, double fps) {
@@ -196,10 +248,12 @@ Result<void> write_livelink_csv(const std::filesystem::path& path, const GazeRec
         v[size_t(base)] = float(s.blink[e]);
         for (int k = 0; k < 4; ++k) v[size_t(base + 1 + k)] = look[size_t(k)];
       }
-      v[size_t(column_index("LeftEyeYaw"))] = float(deg_to_rad(s.gaze.eye[0].yaw_deg));
-      v[size_t(column_index("LeftEyePitch"))] = float(deg_to_rad(s.gaze.eye[0].pitch_deg));
-      v[size_t(column_index("RightEyeYaw"))] = float(deg_to_rad(s.gaze.eye[1].yaw_deg));
-      v[size_t(column_index("RightEyePitch"))] = float(deg_to_rad(s.gaze.eye[1].pitch_deg));
+      // The device convention: pitch + down, yaw + toward the subject's right,
+      // both opposite to palpebra's head frame (livelink_csv.hpp).
+      v[size_t(column_index("LeftEyeYaw"))] = float(-deg_to_rad(s.gaze.eye[0].yaw_deg));
+      v[size_t(column_index("LeftEyePitch"))] = float(-deg_to_rad(s.gaze.eye[0].pitch_deg));
+      v[size_t(column_index("RightEyeYaw"))] = float(-deg_to_rad(s.gaze.eye[1].yaw_deg));
+      v[size_t(column_index("RightEyePitch"))] = float(-deg_to_rad(s.gaze.eye[1].pitch_deg));
       out << make_timecode(s.t_s - t0, base) << ",61";
       for (float x : v) {
         std::snprintf(buf, sizeof buf, "%.9g", x == 0 ? 0.0 : double(x));  // no "-0"
