@@ -125,8 +125,9 @@ TEST(AnimateCommand, LongerClipGivesTheSameBytesTwiceAndPosesEachFrameOnce) {
   EXPECT_EQ(anim->weights.size(), 601u);
 }
 
-// Live Link Face: export, then import through the CLI with default options,
-// reproduces each frame's time, yaw, pitch and blink (within 1e-4 s, 1e-4).
+// Live Link Face: export, then import through the CLI (default options but
+// --livelink-blink-dip keep), reproduces each frame's time, yaw, pitch and
+// blink (within 1e-4 s, 1e-4).
 void expect_same_times_and_eyes(const fs::path& exported, const fs::path& imported, const std::string& what) {
   const auto a = csv_rows(exported), b = csv_rows(imported);
   ASSERT_EQ(a.size(), b.size()) << what;
@@ -137,17 +138,23 @@ void expect_same_times_and_eyes(const fs::path& exported, const fs::path& import
       EXPECT_NEAR(std::stod(a[i][c]), std::stod(b[i][c]), 1e-4) << what << " row " << i << " column " << a[0][c];
 }
 
+// The capture is our own exporter's output, not a device's: this checks that
+// reader and writer agree (animate_livelink_test.cpp checks the device's
+// convention). Read with --livelink-blink-dip keep: the default holds the gaze
+// through blinks, which changes it there.
 TEST(AnimateCommand, LiveLinkExportThenImportReproducesTheEyes) {
   const fs::path dir = animated("first");
   const fs::path back = cli_scratch("animate_livelink_back_" + std::to_string(::getpid()) + ".csv");
-  const auto r = run_cli("animate --livelink '" + (dir / "a_livelink.csv").string() + "' --csv '" + back.string() + "'");
+  const auto r = run_cli("animate --livelink '" + (dir / "a_livelink.csv").string() + "' --livelink-blink-dip keep --csv '" +
+                         back.string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   expect_same_times_and_eyes(dir / "a.csv", back, "30 fps");
 }
 
 // The round trip keeps the timeline at film, NTSC and 60 fps rates too: the
 // export writes timecodes on Live Link Face's 60 fps base with sub-frame
-// thousandths, which the import reads at its default --livelink-fps 60.
+// thousandths, which the import reads at its default --livelink-fps 60. (Our
+// own exporter's output again, read back with --livelink-blink-dip keep.)
 TEST(AnimateCommand, LiveLinkRoundTripKeepsTheTimesAt24And2997And60Fps) {
   for (const char* fps : {"24", "29.97", "60"}) {
     const fs::path dir = cli_scratch(std::string("animate_rates_") + fps + "_" + std::to_string(::getpid()));
@@ -158,7 +165,8 @@ TEST(AnimateCommand, LiveLinkRoundTripKeepsTheTimesAt24And2997And60Fps) {
                      "' --livelink-out '" + (dir / "a_ll.csv").string() + "'");
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_EQ(slurp(dir / "a_ll.csv").find(",-0,"), std::string::npos) << "no negative zeros";
-    r = run_cli("animate --livelink '" + (dir / "a_ll.csv").string() + "' --csv '" + (dir / "b.csv").string() + "'");
+    r = run_cli("animate --livelink '" + (dir / "a_ll.csv").string() + "' --livelink-blink-dip keep --csv '" +
+                (dir / "b.csv").string() + "'");
     ASSERT_EQ(r.exit_code, 0) << r.err;
     expect_same_times_and_eyes(dir / "a.csv", dir / "b.csv", std::string(fps) + " fps");
   }

@@ -39,6 +39,9 @@ std::string row(const char* tc, double blink_l = 0.2, const char* yaw_l = "0.1")
 }  // namespace
 
 // Contract: export, then import, reproduces yaw, pitch and blink within 1e-4.
+// The "capture" here is our own exporter's output, so it checks that reader and
+// writer agree, not the device's convention (DeviceConventionFixture... does);
+// read with BlinkDip::keep, as holding the gaze through blinks changes it.
 TEST(LiveLinkCsv, ExportThenImportRoundTripsGazeAndBlink) {
   GazeRecording rec;
   rec.has_blink = true;
@@ -54,7 +57,7 @@ TEST(LiveLinkCsv, ExportThenImportRoundTripsGazeAndBlink) {
   ASSERT_TRUE(write_livelink_csv(p, rec).ok());
   auto cap = read_livelink_csv(p);
   ASSERT_TRUE(cap.ok()) << cap.error().message;
-  const GazeRecording back = gaze_from_livelink(*cap);
+  const GazeRecording back = gaze_from_livelink(*cap, {LiveLinkConvention::automatic, BlinkDip::keep});
   ASSERT_EQ(back.samples.size(), rec.samples.size());
   for (size_t i = 0; i < rec.samples.size(); ++i) {
     EXPECT_NEAR(back.samples[i].t_s, rec.samples[i].t_s, 1e-4);
@@ -153,7 +156,8 @@ TEST(LiveLinkCsv, EyeLookWeightsFollowTheNoseConvention) {
   EXPECT_FLOAT_EQ(r[3], 0.0f);   // up
 }
 
-// Captures without eye rotations: the gaze is rebuilt from the eyeLook curves.
+// Captures whose eye rotations are all zero: the gaze is rebuilt from the
+// eyeLook curves (EyeLookUpLeft 0.5 is 15° up at the 30° full scale).
 TEST(LiveLinkCsv, GazeFromEyeLookCurvesWhenRotationsAreZero) {
   std::string text = header();
   std::string r = row("00:00:01:00.000", 0, "0");
