@@ -89,12 +89,12 @@ int run_animate(const AnimateOptions& o) {
   } else {
     Result<io::LiveLinkCapture> cap = io::read_livelink_csv(o.livelink, o.livelink_fps);
     if (!cap) return fail(cap.error().message);
-    io::LiveLinkImportOptions import;
-    import.convention = o.livelink_convention == "device"    ? io::LiveLinkConvention::device
+    io::LiveLinkImportOptions import_options;
+    import_options.convention = o.livelink_convention == "device"    ? io::LiveLinkConvention::device
                         : o.livelink_convention == "flipped" ? io::LiveLinkConvention::flipped
                                                              : io::LiveLinkConvention::automatic;
-    import.blink_dip = o.livelink_blink_dip == "keep" ? io::BlinkDip::keep : io::BlinkDip::hold;
-    const io::LiveLinkGaze gaze = io::import_livelink_gaze(*cap, import);
+    import_options.blink_dip = o.livelink_blink_dip == "keep" ? io::BlinkDip::keep : io::BlinkDip::hold;
+    const io::LiveLinkGaze gaze = io::import_livelink_gaze(*cap, import_options);
     // The cross-check's findings (rotations against the eyeLook* curves), then what was done.
     for (const std::string& w : gaze.warnings)
       std::fprintf(stderr, "palpebra animate: warning: %s: %s\n", o.livelink.c_str(), w.c_str());

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -68,10 +69,14 @@ struct Animated {
   int exit_code = -1;
   std::string err, state;
 };
-Animated animate(const fs::path& capture, const std::string& options, const std::string& tag) {
-  const fs::path state = cli_scratch("livelink_state_" + tag + ".csv");
+// Animates a capture once per process for each set of options (tests share them).
+const Animated& animate(const fs::path& capture, const std::string& options) {
+  static std::map<std::string, Animated> done;
+  const std::string key = capture.string() + " " + options;
+  if (auto it = done.find(key); it != done.end()) return it->second;
+  const fs::path state = cli_scratch("livelink_state_" + std::to_string(done.size()) + ".csv");
   const auto r = run_cli("animate --livelink '" + capture.string() + "' " + options + " --csv '" + state.string() + "'");
-  return {r.exit_code, r.err, slurp(state)};
+  return done[key] = Animated{r.exit_code, r.err, slurp(state)};
 }
 }  // namespace
 
@@ -81,7 +86,7 @@ Animated animate(const fs::path& capture, const std::string& options, const std:
 // looks up (EyeLookUpLeft > 0.2) both are up. No warning: the rotations agree
 // with the curves. The blink dip is held by default, and said so.
 TEST(AnimateLiveLink, DeviceCaptureLooksDownWithTheLidsFollowing) {
-  const Animated a = animate(kDeviceCapture, "", "device");
+  const Animated& a = animate(kDeviceCapture, "");
   ASSERT_EQ(a.exit_code, 0) << a.err;
   EXPECT_EQ(a.err.find("warning"), std::string::npos) << a.err;
   EXPECT_NE(a.err.find("gaze held through 2 blink spans"), std::string::npos) << a.err;
@@ -113,7 +118,7 @@ TEST(AnimateLiveLink, DeviceCaptureLooksDownWithTheLidsFollowing) {
 // state CSV byte for byte as the device capture.
 TEST(AnimateLiveLink, FlippedCopyWarnsAndAutoGivesTheSameAnimation) {
   const fs::path bad = flipped_copy();
-  const Animated good = animate(kDeviceCapture, "", "good"), a = animate(bad, "", "flipped");
+  const Animated &good = animate(kDeviceCapture, ""), &a = animate(bad, "");
   ASSERT_EQ(a.exit_code, 0) << a.err;
   EXPECT_NE(a.err.find("palpebra animate: warning: " + bad.string() +
                        ": eye pitch disagrees with the eyeLook* curves in Live Link Face's convention (pitch + down): "
@@ -130,18 +135,20 @@ TEST(AnimateLiveLink, FlippedCopyWarnsAndAutoGivesTheSameAnimation) {
 // --livelink-blink-dip keep leaves the tracked dip (the left eye lower at the
 // blink's peak than when held); bad values are refused naming the option.
 TEST(AnimateLiveLink, ConventionAndBlinkDipOptionsAreApplied) {
-  const Animated forced = animate(flipped_copy(), "--livelink-convention device", "forced");
+  const Animated& forced = animate(flipped_copy(), "--livelink-convention device");
   ASSERT_EQ(forced.exit_code, 0) << forced.err;
   EXPECT_NE(forced.err.find("under --livelink-convention device (pitch + down)"), std::string::npos) << forced.err;
-  const Animated held = animate(kDeviceCapture, "", "held"), kept = animate(kDeviceCapture, "--livelink-blink-dip keep", "kept");
+  const Animated &held = animate(kDeviceCapture, ""), &kept = animate(kDeviceCapture, "--livelink-blink-dip keep");
   ASSERT_EQ(kept.exit_code, 0) << kept.err;
   EXPECT_EQ(kept.err.find("gaze held"), std::string::npos) << kept.err;
   const auto f = rows_of(forced.state), h = rows_of(held.state), k = rows_of(kept.state);
   const size_t pitch = index_of(h[0], "left_pitch_deg");
   const size_t peak = 1 + 72;  // t = 1.2 s, the blink's peak
   EXPECT_NEAR(std::stod(f[10][pitch]), -std::stod(h[10][pitch]), 1e-5);
-  EXPECT_LT(std::stod(k[peak][pitch]), std::stod(h[peak][pitch]) - 5) << "the dip is 8.6° there";
-  for (const std::string bad : {"--livelink-convention sideways", "--livelink-blink-dip drop"}) {
+  // The dip is 8.6° at the peak; the span's neighbours (33 ms beyond it) still
+  // carry about 2.5° of it, so the held gaze is some 6° above the kept one.
+  EXPECT_LT(std::stod(k[peak][pitch]), std::stod(h[peak][pitch]) - 4);
+  for (const std::string& bad : {std::string("--livelink-convention sideways"), std::string("--livelink-blink-dip drop")}) {
     const auto r = run_cli("animate --livelink '" + kDeviceCapture.string() + "' " + bad + " --csv /tmp/never.csv");
     EXPECT_NE(r.exit_code, 0) << bad;
     EXPECT_NE(r.err.find(bad.substr(0, bad.find(' '))), std::string::npos) << r.err;

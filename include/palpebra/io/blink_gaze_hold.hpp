@@ -2,11 +2,12 @@
 //
 // Face trackers read a closing lid as the eye turning down: ARKit reports the
 // eyes dipping during a blink (in two real Live Link Face captures LeftEyePitch,
-// + down on the device, correlates +0.84 and +0.73 with EyeBlinkLeft; peers.md:
-// VSeeFace #30, arfoundation-samples #810). Played back as it is, the dip closes
-// the lids twice, once by the blink and once by the false downgaze. Through each
-// blink span the gaze is therefore held: interpolated linearly in time between
-// the last sample before the span and the first after it.
+// + down on the device, correlates +0.84 and +0.73 with EyeBlinkLeft; also
+// reported as VSeeFace issue #30 and Unity arfoundation-samples issue #810).
+// Played back as it is, the dip closes the lids twice, once by the blink and
+// once by the false downgaze. Through each blink span the gaze is therefore
+// held: interpolated linearly in time between the last sample before the span
+// and the first after it.
 //
 // A blink span is a run of samples whose blink exceeds `closed_above` (0.5),
 // widened by `widen_s` (30 ms) on each side, the lid being on its way down and
