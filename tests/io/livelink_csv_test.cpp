@@ -74,6 +74,7 @@ TEST(LiveLinkCsv, ExportThenImportRoundTripsGazeAndBlink) {
 // the sub-frame thousandths, so a clip at any rate (film 24, NTSC 23.976 and
 // 29.97, 30, 60) reads back with default options at its own times, within
 // half a thousandth of a 60 fps frame (8.4e-6 s; the contract asks 1e-4 s).
+// (The files are our own exporter's output; only their times are checked.)
 TEST(LiveLinkCsv, TimesRoundTripAtAnyClipFrameRateWithDefaultOptions) {
   for (double fps : {24.0, 24000.0 / 1001, 30.0, 30000.0 / 1001, 60.0}) {
     GazeRecording rec;
