@@ -39,6 +39,9 @@ std::string row(const char* tc, double blink_l = 0.2, const char* yaw_l = "0.1")
 }  // namespace
 
 // Contract: export, then import, reproduces yaw, pitch and blink within 1e-4.
+// The "capture" here is our own exporter's output, so it checks that reader and
+// writer agree, not the device's convention (DeviceConventionFixture... does);
+// read with BlinkDip::keep, as holding the gaze through blinks changes it.
 TEST(LiveLinkCsv, ExportThenImportRoundTripsGazeAndBlink) {
   GazeRecording rec;
   rec.has_blink = true;
@@ -54,7 +57,7 @@ TEST(LiveLinkCsv, ExportThenImportRoundTripsGazeAndBlink) {
   ASSERT_TRUE(write_livelink_csv(p, rec).ok());
   auto cap = read_livelink_csv(p);
   ASSERT_TRUE(cap.ok()) << cap.error().message;
-  const GazeRecording back = gaze_from_livelink(*cap);
+  const GazeRecording back = gaze_from_livelink(*cap, {LiveLinkConvention::automatic, BlinkDip::keep});
   ASSERT_EQ(back.samples.size(), rec.samples.size());
   for (size_t i = 0; i < rec.samples.size(); ++i) {
     EXPECT_NEAR(back.samples[i].t_s, rec.samples[i].t_s, 1e-4);
@@ -71,6 +74,7 @@ TEST(LiveLinkCsv, ExportThenImportRoundTripsGazeAndBlink) {
 // the sub-frame thousandths, so a clip at any rate (film 24, NTSC 23.976 and
 // 29.97, 30, 60) reads back with default options at its own times, within
 // half a thousandth of a 60 fps frame (8.4e-6 s; the contract asks 1e-4 s).
+// (The files are our own exporter's output; only their times are checked.)
 TEST(LiveLinkCsv, TimesRoundTripAtAnyClipFrameRateWithDefaultOptions) {
   for (double fps : {24.0, 24000.0 / 1001, 30.0, 30000.0 / 1001, 60.0}) {
     GazeRecording rec;
@@ -153,7 +157,8 @@ TEST(LiveLinkCsv, EyeLookWeightsFollowTheNoseConvention) {
   EXPECT_FLOAT_EQ(r[3], 0.0f);   // up
 }
 
-// Captures without eye rotations: the gaze is rebuilt from the eyeLook curves.
+// Captures whose eye rotations are all zero: the gaze is rebuilt from the
+// eyeLook curves (EyeLookUpLeft 0.5 is 15° up at the 30° full scale).
 TEST(LiveLinkCsv, GazeFromEyeLookCurvesWhenRotationsAreZero) {
   std::string text = header();
   std::string r = row("00:00:01:00.000", 0, "0");
