@@ -24,6 +24,7 @@
 #include "palpebra/head/auto_rig.hpp"
 #include "palpebra/io/atomic_file.hpp"
 #include "palpebra/io/mesh_file.hpp"
+#include "palpebra/render/frame_upload.hpp"
 #include "palpebra/render/renderer.hpp"
 #include "soak_jitter.hpp"
 
@@ -78,9 +79,7 @@ Result<std::shared_ptr<RenderCase>> make_render_case(const bench::BenchHead& h) 
 
 void render_frame(RenderCase& rc, long long frame) {
   const LidState s = bench::frame_state(frame);
-  rc.engine->pose(s, rc.mesh);
-  rc.renderer->set_eye_gaze(s.gaze);
-  (void)rc.renderer->update_vertices(rc.mesh, rc.engine->touched_vertices());
+  (void)render::upload_frame(*rc.renderer, *rc.engine, s, rc.mesh);
   const render::Image img = rc.renderer->render(rc.camera);
   if (img.pixels.empty()) std::fprintf(stderr, "palpebra bench: render returned no pixels\n");
 }

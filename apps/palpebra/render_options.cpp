@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "palpebra/render/camera.hpp"
+#include "palpebra/render/frame_upload.hpp"
 
 namespace palpebra::cli {
 
@@ -49,13 +50,8 @@ Result<std::unique_ptr<render::Renderer>> make_renderer(const RenderOptions& o) 
 
 Result<render::Image> render_state(render::Renderer& r, const Head& head, const EyelidEngine& engine,
                                    const LidState& state, const std::string& camera, Mesh& posed, bool upload_all) {
-  engine.pose(state, posed);
-  if (upload_all) {
-    if (Result<void> ok = r.set_mesh(posed, head.rig); !ok) return ok.error();
-  } else if (Result<void> ok = r.update_vertices(posed, engine.touched_vertices()); !ok) {
-    return ok.error();
-  }
-  r.set_eye_gaze(state.gaze);
+  const render::Upload upload = upload_all ? render::Upload::whole_mesh : render::Upload::changed;
+  if (Result<void> ok = render::upload_frame(r, engine, state, posed, upload); !ok) return ok.error();
   Result<render::Camera> cam = render::named_camera(camera, head.mesh, head.rig, float(r.width()) / float(r.height()));
   if (!cam) return cam.error();
   return r.render(*cam);
