@@ -46,6 +46,8 @@ set_target_properties(palpebra PROPERTIES EXPORT_NAME palpebra POSITION_INDEPEND
 add_subdirectory(src/io)
 # --- renderer: OpenGL 3.3 core, EGL headless (on top of the core)
 add_subdirectory(src/render)
+# --- the baselines `palpebra bench` and the benchmarks measure against (not installed)
+add_subdirectory(bench/baselines)
 # --- applications
 add_subdirectory(apps/palpebra)
 if(TARGET palpebra_render AND PALPEBRA_BUILD_VIEWER)

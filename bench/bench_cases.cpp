@@ -62,7 +62,7 @@ Result<void> prepare(BenchHead& h) {
     h.engines[i] = std::move(e.value());
     h.posed[i] = head.mesh;
   }
-  auto naive = make_naive_waters(head);
+  auto naive = make_naive_waters(h.engine(LidMethod::waters_linear));
   if (!naive) return Error{h.name + ", naive-waters: " + naive.error().message};
   h.naive = *naive;
   h.naive_out = head.mesh;

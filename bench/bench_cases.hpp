@@ -17,9 +17,9 @@
 #include "palpebra/behaviour/behaviour_engine.hpp"
 #include "palpebra/error.hpp"
 #include "palpebra/head/head_rig.hpp"
-#include "palpebra/lids/dense_blendshapes.hpp"
+#include "baselines/dense_blendshapes.hpp"
 #include "palpebra/lids/eyelid_engine.hpp"
-#include "palpebra/lids/naive_waters.hpp"
+#include "baselines/naive_waters.hpp"
 
 namespace palpebra::bench {
 

@@ -33,13 +33,19 @@ palpebra_test_area(geometry palpebra)
 palpebra_test_area(eyes palpebra)
 palpebra_test_area(head palpebra)
 palpebra_test_area(muscles palpebra)
-palpebra_test_area(lids palpebra)
+# test_lids also checks the bench baselines (bench/baselines).
+palpebra_test_area(lids palpebra palpebra_bench_baselines)
 palpebra_test_area(expressions palpebra_io)
 palpebra_test_area(behaviour palpebra)
 palpebra_test_area(evaluation palpebra)
 palpebra_test_area(io palpebra_io)
 # The CLI tests read back the PNGs the commands write (palpebra/render/image.hpp).
 palpebra_test_area(cli palpebra_io palpebra_render)
+# ... and the CLI's progress bar (apps/palpebra/progress_bar.cpp), compiled in.
+if(TARGET test_cli)
+  target_sources(test_cli PRIVATE ${PROJECT_SOURCE_DIR}/apps/palpebra/progress_bar.cpp)
+  target_include_directories(test_cli PRIVATE ${PROJECT_SOURCE_DIR}/apps/palpebra)
+endif()
 # The fuzz targets' bodies (fuzz/<format>.cpp) replay found crashes and seeds in the normal suites.
 palpebra_test_area(fuzz palpebra_io)
 # The soak (an hour of behaviour, 216,000 poses; 3 minutes under ASan): its own

@@ -10,7 +10,7 @@ set_target_properties(palpebra_cli PROPERTIES OUTPUT_NAME palpebra RUNTIME_OUTPU
 target_include_directories(palpebra_cli PRIVATE ${PROJECT_SOURCE_DIR}/bench)
 get_filename_component(PALPEBRA_CLI_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" ABSOLUTE)
 target_compile_definitions(palpebra_cli PRIVATE PALPEBRA_SHARED_DIR="${PALPEBRA_CLI_SHARED_DIR}")
-target_link_libraries(palpebra_cli PRIVATE palpebra palpebra_io palpebra_render CLI11::CLI11 nlohmann_json::nlohmann_json
+target_link_libraries(palpebra_cli PRIVATE palpebra palpebra_io palpebra_render palpebra_bench_baselines CLI11::CLI11 nlohmann_json::nlohmann_json
                       Threads::Threads TBB::tbb)
 palpebra_warnings(palpebra_cli)
 # `evaluate` looks for the ICT-FaceKit beside the source tree when ../shared is not beside the working folder.

@@ -11,9 +11,9 @@
 #include "palpebra/io/state_csv.hpp"
 #include "palpebra/lids/lid_measurements.hpp"
 #include "palpebra/lids/morph_basis.hpp"
-#include "palpebra/render/progress_bar.hpp"
 #include "palpebra/render/video_writer.hpp"
 #include "parallel_tasks.hpp"
+#include "progress_bar.hpp"
 
 namespace palpebra::cli {
 
@@ -153,7 +153,7 @@ Result<void> render_frames(const std::string& label, const Head& head, const Eye
                            render::Renderer& r, const RenderOptions& ro,
                            const std::function<Result<void>(const render::Image&)>& sink) {
   Mesh posed = head.mesh;
-  render::ProgressBar bar(long(anim.frames.size()), label);
+  ProgressBar bar(long(anim.frames.size()), label);
   for (size_t f = 0; f < anim.frames.size(); ++f) {
     Result<render::Image> img = render_state(r, head, engine, lid_state_of(anim.frames[f]), ro.camera, posed, f == 0);
     if (!img) return img.error();

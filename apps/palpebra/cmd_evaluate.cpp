@@ -14,7 +14,7 @@
 #include "evaluation_sections.hpp"
 #include "gnuplot.hpp"
 #include "palpebra/render/compose_grid.hpp"
-#include "palpebra/render/progress_bar.hpp"
+#include "progress_bar.hpp"
 #include "render_options.hpp"
 
 namespace palpebra::cli {
@@ -76,7 +76,7 @@ int run_evaluate(const EvaluateOptions& o) {
 
   const long total = 2 + 1 + long(scan_section_steps()) + 3 + 4 + 1 + 1;
   long done = 0;
-  render::ProgressBar bar(total, "evaluate");
+  ProgressBar bar(total, "evaluate");
   const Tick tick = [&](const std::string&) { bar.update(++done); };
 
   Result<BuiltinSetup> setup = make_builtin_setup();

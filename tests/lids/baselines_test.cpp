@@ -4,9 +4,9 @@
 
 #include <cmath>
 
-#include "palpebra/lids/dense_blendshapes.hpp"
+#include "baselines/dense_blendshapes.hpp"
 #include "palpebra/lids/eyelid_engine.hpp"
-#include "palpebra/lids/naive_waters.hpp"
+#include "baselines/naive_waters.hpp"
 #include "test_head.hpp"
 
 using namespace palpebra;

@@ -8,7 +8,7 @@
 #include "palpebra/eyes/eye_pose.hpp"
 #include "palpebra/render/mask_label.hpp"
 #include "palpebra/render/renderer.hpp"
-#include "palpebra/render/test_scene.hpp"
+#include "test_scene.hpp"
 
 using namespace palpebra;
 using namespace palpebra::render;

@@ -11,11 +11,10 @@
 #include "palpebra/eyes/eye_pose.hpp"
 #include "palpebra/render/compose_grid.hpp"
 #include "palpebra/render/mask_label.hpp"
-#include "palpebra/render/progress_bar.hpp"
 #include "palpebra/render/renderer.hpp"
-#include "palpebra/render/test_scene.hpp"
 #include "palpebra/render/video_writer.hpp"
 #include "render_checks.hpp"
+#include "test_scene.hpp"
 
 using namespace palpebra;
 using namespace palpebra::render;
@@ -288,13 +287,4 @@ TEST(RenderVideo, PngSequenceNumbersFrames) {
   EXPECT_TRUE(fs::exists(dir / "frames" / "frame_00000.png"));
   EXPECT_TRUE(fs::exists(dir / "frames" / "frame_00001.png"));
   fs::remove_all(dir);
-}
-
-// Contract: the progress bar shows the count, the rate and an ETA while running.
-TEST(RenderProgress, FormatShowsCountRateAndEta) {
-  const std::string s = ProgressBar::format("render", 25, 100, 5.0, 20);
-  EXPECT_NE(s.find("25/100"), std::string::npos) << s;
-  EXPECT_NE(s.find("5.0/s"), std::string::npos) << s;
-  EXPECT_NE(s.find("ETA 0:15"), std::string::npos) << s;
-  EXPECT_NE(s.find("[#####...............]"), std::string::npos) << s;
 }

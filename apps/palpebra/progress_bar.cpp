@@ -1,5 +1,5 @@
 // A progress bar with ETA on stderr.
-#include "palpebra/render/progress_bar.hpp"
+#include "progress_bar.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include <iostream>
 #include <unistd.h>
 
-namespace palpebra::render {
+namespace palpebra::cli {
 
 ProgressBar::ProgressBar(long total, std::string label, std::ostream* out)
     : total_(std::max(total, 1L)), label_(std::move(label)), out_(out ? out : &std::cerr),
@@ -55,4 +55,4 @@ void ProgressBar::finish() {
   *out_ << (interactive_ ? "\r" : "") << format(label_, done_, total_, el) << (interactive_ ? "   \n" : "\n") << std::flush;
 }
 
-}  // namespace palpebra::render
+}  // namespace palpebra::cli

@@ -2,7 +2,7 @@
 // dense_blendshapes.hpp). Written the way a careful implementation would be:
 // contiguous float arrays, one fused multiply-add pass per shape, which the
 // compiler vectorises.
-#include "palpebra/lids/dense_blendshapes.hpp"
+#include "baselines/dense_blendshapes.hpp"
 
 #include <algorithm>
 

@@ -1,4 +1,4 @@
-// palpebra/render/test_scene.hpp: a stand-in head for developing the renderer.
+// tests/render/test_scene.hpp: a stand-in head for the renderer's tests.
 //
 // A face-like skin height field with two almond eye openings whose lids rest on
 // the globes, and two eyeballs (sclera sphere, iris annulus, pupil disk, corneal

@@ -1,15 +1,23 @@
 // BASELINE: Waters' muscles over every vertex, as geoface does (see naive_waters.hpp).
-#include "palpebra/lids/naive_waters.hpp"
-
-#include "lid_engine_data.hpp"
+#include "baselines/naive_waters.hpp"
 
 namespace palpebra {
 
 Result<NaiveWaters> make_naive_waters(const Head& head) {
-  auto data = detail::EngineData::build(head, LidMethod::waters_linear);
-  if (!data) return data.error();
+  auto engine = EyelidEngine::create(head, LidMethod::waters_linear);
+  if (!engine) return engine.error();
+  return make_naive_waters(*engine);
+}
+
+Result<NaiveWaters> make_naive_waters(const EyelidEngine& engine) {
+  if (engine.method() != LidMethod::waters_linear)
+    return Error{std::string("naive-waters: expected a waters-linear engine, got ") + lid_method_name(engine.method())};
   NaiveWaters w;
-  for (int e = 0; e < 2; ++e) w.muscles[e] = {data->eyes[e].upper_linear, data->eyes[e].lower_linear};
+  for (Side side : {Side::left, Side::right}) {
+    const PlacedLidMuscles placed = engine.placed_lid_muscles(side);
+    if (!placed.upper_linear || !placed.lower_linear) return Error{"naive-waters: the engine placed no linear lid muscles"};
+    w.muscles[size_t(side)] = {*placed.upper_linear, *placed.lower_linear};
+  }
   return w;
 }
 

@@ -1,11 +1,11 @@
-// palpebra/render/progress_bar.hpp: a progress bar with ETA for long renders (stderr).
+// apps/palpebra/progress_bar.hpp: a progress bar with ETA for long renders (stderr).
 #pragma once
 
 #include <chrono>
 #include <ostream>
 #include <string>
 
-namespace palpebra::render {
+namespace palpebra::cli {
 
 class ProgressBar {
  public:
@@ -29,4 +29,4 @@ class ProgressBar {
   long done_ = 0;
 };
 
-}  // namespace palpebra::render
+}  // namespace palpebra::cli

@@ -1,6 +1,6 @@
 // A stand-in head for renderer development: a skin height field with two eye
 // openings whose lids rest on two modelled eyeballs, plus upper and lower lashes.
-#include "palpebra/render/test_scene.hpp"
+#include "test_scene.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,5 @@
-// palpebra/lids/naive_waters.hpp: BASELINE, not used by the eyelid engine.
+// bench/baselines/naive_waters.hpp: BASELINE, not used by the eyelid engine
+// (nor part of the installed library).
 //
 // The lid muscles of the waters-linear method evaluated the way Waters' own
 // geoface code does it: for every muscle, every vertex of the mesh is tested
@@ -12,6 +13,7 @@
 
 #include "palpebra/error.hpp"
 #include "palpebra/head/head_rig.hpp"
+#include "palpebra/lids/eyelid_engine.hpp"
 #include "palpebra/muscles/linear_muscle.hpp"
 
 namespace palpebra {
@@ -24,6 +26,9 @@ struct NaiveWaters {
 
 // Places the four lid muscles on `head` (same placement as LidMethod::waters_linear).
 Result<NaiveWaters> make_naive_waters(const Head& head);
+// The four lid muscles a waters-linear engine placed (EyelidEngine::placed_lid_muscles);
+// an engine of another method is an error.
+Result<NaiveWaters> make_naive_waters(const EyelidEngine& waters_linear);
 
 // Writes rest + Σ_muscles displacement into out.positions for every vertex, then
 // recomputes every normal. `k[eye][0|1]` are the upper/lower contractions (mm,

@@ -1,4 +1,5 @@
-// palpebra/lids/dense_blendshapes.hpp: BASELINE, not used by the eyelid engine.
+// bench/baselines/dense_blendshapes.hpp: BASELINE, not used by the eyelid engine
+// (nor part of the installed library).
 //
 // What ARKit, MetaHuman and ICT-FaceKit rigs do for the eyes: a set of dense
 // blendshape deltas (eyeLookUp/Down/In/Out and eyeBlink, for both eyes), each a
