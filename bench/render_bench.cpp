@@ -7,6 +7,7 @@
 
 #include "palpebra/eyes/eye_pose.hpp"
 #include "palpebra/lids/eyelid_engine.hpp"
+#include "palpebra/render/frame_upload.hpp"
 #include "palpebra/render/renderer.hpp"
 #include "palpebra/head/builtin_head.hpp"
 
@@ -36,12 +37,12 @@ struct Fixture {
   bool ok() const { return renderer && engine; }
 };
 
-// The palpebra method poses eyes and lids for a gaze that changes every frame.
-void pose(Fixture& f, int frame) {
+// The palpebra method poses eyes and lids for a gaze that changes every frame,
+// and the renderer gets the vertices it moved and the gaze (frame_upload.hpp).
+void pose_and_upload(Fixture& f, int frame) {
   LidState s;
   s.gaze = Gaze::both(20 * std::sin(frame * 0.1), 10 * std::cos(frame * 0.13));
-  f.engine->pose(s, f.mesh);
-  f.renderer->set_eye_gaze(s.gaze);
+  (void)upload_frame(*f.renderer, *f.engine, s, f.mesh);
 }
 
 void BM_RenderFrame1280x720(benchmark::State& state) {
@@ -49,8 +50,7 @@ void BM_RenderFrame1280x720(benchmark::State& state) {
   if (!f.ok()) { state.SkipWithError("no headless OpenGL context"); return; }
   int frame = 0;
   for (auto _ : state) {
-    pose(f, frame++);
-    (void)f.renderer->update_vertices(f.mesh, f.engine->touched_vertices());
+    pose_and_upload(f, frame++);
     const Image img = f.renderer->render(f.camera);
     benchmark::DoNotOptimize(img.pixels.data());
   }
@@ -77,8 +77,7 @@ void BM_UpdateVerticesOnly(benchmark::State& state) {
   if (!f.ok()) { state.SkipWithError("no headless OpenGL context"); return; }
   int frame = 0;
   for (auto _ : state) {
-    pose(f, frame++);
-    (void)f.renderer->update_vertices(f.mesh, f.engine->touched_vertices());
+    pose_and_upload(f, frame++);
   }
   state.counters["vertices"] = double(f.engine->touched_vertices().size());
 }

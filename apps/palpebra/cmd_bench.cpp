@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <thread>
 #include <unistd.h>
@@ -90,100 +91,141 @@ const TimedCase* find_case(const std::vector<TimedCase>& cases, const std::strin
   return nullptr;
 }
 
-int run_bench(const BenchOptions& o) {
-  const bool quick = o.quick;
-  std::vector<std::string> notes;
-  auto log = [](const std::string& s) { std::fprintf(stderr, "palpebra bench: %s\n", s.c_str()); };
+// A crowd's rate: `heads` heads of `head` posed (or only driven) on threads.
+struct CrowdResult {
+  std::string key, label, head;
+  bench::CrowdMode mode;
+  size_t vertices = 0, touched = 0;
+  double hfps = 0;
+};
 
-  // Bad arguments fail before any timing.
+// Everything one `palpebra bench` run measures, step by step (run_bench).
+struct BenchRun {
+  std::vector<std::string> notes;
+  std::filesystem::path ict_dir;
+  std::vector<std::unique_ptr<bench::BenchHead>> heads;
+  double auto_rig_ms = -1;
+  // the export
+  double export_s = -1, export_cpu_s = -1, export_clip_s = 60;
+  size_t export_frames = 0;
+  GlbReport export_report;
+  // the per-frame cases
+  std::vector<TimedCase> cases;
+  std::vector<CaseInfo> info;
+  TimerOptions to;
+  std::string gl;
+  // crowds and soak jitter
+  int crowd_heads = 64;
+  std::vector<CrowdResult> crowds;
+  std::optional<SoakJitter> jitter;
+  // ratios and targets
+  nlohmann::ordered_json by_head = nlohmann::ordered_json::object();
+  std::map<std::string, std::map<std::string, double>> ratio;
+  std::string ratio_head;
+  double behaviour_x = 0;
+  std::vector<Target> targets;
+};
+
+void progress(const std::string& s) { std::fprintf(stderr, "palpebra bench: %s\n", s.c_str()); }
+
+// Bad arguments fail before any timing.
+bool check_arguments(const BenchOptions& o, BenchRun& run) {
   if (!o.json.empty()) {
     const std::filesystem::path dir = std::filesystem::absolute(o.json).parent_path();
     if (!std::filesystem::is_directory(dir)) {
       std::fprintf(stderr, "palpebra bench: --json %s: the folder %s does not exist\n", o.json.c_str(),
                    dir.string().c_str());
-      return 1;
+      return false;
     }
   }
-  std::filesystem::path ict_dir;
+  std::filesystem::path& ict_dir = run.ict_dir;
   if (o.ict == "auto") ict_dir = bench::default_ict_dir();
   else if (o.ict != "none") ict_dir = o.ict;
   if (!ict_dir.empty() && !std::filesystem::exists(ict_dir / "generic_neutral_mesh.obj")) {
     std::fprintf(stderr, "palpebra bench: --ict %s: expected an ICT-FaceKit folder with generic_neutral_mesh.obj\n",
                  ict_dir.string().c_str());
-    return 1;
+    return false;
   }
+  return true;
+}
 
-  // --- heads
-  std::vector<std::unique_ptr<bench::BenchHead>> heads;
+// The built-in head (and with --scaling its coarser versions), then the ICT
+// head when there is one, with the auto-rig timed on it.
+bool prepare_heads(const BenchOptions& o, BenchRun& run) {
+  const bool quick = o.quick;
+  std::vector<std::unique_ptr<bench::BenchHead>>& heads = run.heads;
+  std::vector<std::string>& notes = run.notes;
+  const std::filesystem::path& ict_dir = run.ict_dir;
   std::vector<std::pair<float, std::string>> builtin = {{0.5f, "builtin"}};
   if (o.scaling) builtin.insert(builtin.end(), {{1.0f, "builtin-1mm"}, {2.0f, "builtin-2mm"}});
   for (const auto& [edge, name] : builtin) {
-    log("preparing " + name + " (lid edge " + std::to_string(edge) + " mm)");
+    progress("preparing " + name + " (lid edge " + std::to_string(edge) + " mm)");
     auto h = bench::make_builtin_bench_head(edge, name);
     if (!h) {
       std::fprintf(stderr, "palpebra bench: %s: %s\n", name.c_str(), h.error().message.c_str());
-      if (name == "builtin") return 1;
+      if (name == "builtin") return false;
       notes.push_back(name + " skipped: " + h.error().message);
       continue;
     }
     heads.push_back(std::move(*h));
   }
   if (o.ict == "auto" && ict_dir.empty()) notes.push_back("ICT head skipped: ../shared/assets/ict-facekit is absent");
-  double auto_rig_ms = -1;
   if (!ict_dir.empty()) {
-    log("preparing ict from " + ict_dir.string());
+    progress("preparing ict from " + ict_dir.string());
     auto h = bench::make_ict_bench_head(ict_dir);
     if (!h) {
       std::fprintf(stderr, "palpebra bench: ICT head: %s\n", h.error().message.c_str());
-      return 1;
+      return false;
     }
     const Mesh& ict_mesh = (*h)->head.mesh;
-    auto_rig_ms = 1e3 * median_seconds([&] { (void)auto_rig(ict_mesh); }, quick ? 1 : 5);
+    run.auto_rig_ms = 1e3 * median_seconds([&] { (void)auto_rig(ict_mesh); }, quick ? 1 : 5);
     heads.push_back(std::move(*h));
   }
+  return true;
+}
 
-  // --- export: an idle clip simulated and written as an animated .glb (60 s at
-  // 60 fps; 5 s with --quick), on the first head, palpebra method. Wall and
-  // process CPU seconds (all threads): on a shared machine the CPU time is the
-  // steadier number.
-  double export_s = -1, export_cpu_s = -1, export_clip_s = quick ? 5 : 60;
-  size_t export_frames = 0;
-  GlbReport export_report;
-  {
-    const bench::BenchHead& h = *heads.front();
-    BehaviourSpec spec;
-    spec.duration_s = export_clip_s;
-    spec.fps = 60;
-    spec.seed = 5;
-    const std::filesystem::path glb =
-        std::filesystem::temp_directory_path() / ("palpebra_bench_export_" + std::to_string(::getpid()) + ".glb");
-    log("timing the export of a " + std::to_string(int(export_clip_s)) + " s clip");
-    const auto t0 = std::chrono::steady_clock::now();
-    const std::clock_t c0 = std::clock();
-    Result<std::vector<FrameState>> frames = simulate(spec, h.head.rig.eyeballs());
-    if (frames) {
-      export_frames = frames->size();
-      const Animation anim{spec.fps, std::move(*frames)};
-      if (Result<GlbReport> r = write_animation_glb(glb.string(), h.head, h.engine(LidMethod::palpebra), anim)) {
-        export_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        export_cpu_s = double(std::clock() - c0) / CLOCKS_PER_SEC;
-        export_report = *r;
-      }
+// The export: an idle clip simulated and written as an animated .glb (60 s at
+// 60 fps; 5 s with --quick), on the first head, palpebra method. Wall and
+// process CPU seconds (all threads): on a shared machine the CPU time is the
+// steadier number.
+void time_export(const BenchOptions& o, BenchRun& run) {
+  run.export_clip_s = o.quick ? 5 : 60;
+  const bench::BenchHead& h = *run.heads.front();
+  BehaviourSpec spec;
+  spec.duration_s = run.export_clip_s;
+  spec.fps = 60;
+  spec.seed = 5;
+  const std::filesystem::path glb =
+      std::filesystem::temp_directory_path() / ("palpebra_bench_export_" + std::to_string(::getpid()) + ".glb");
+  progress("timing the export of a " + std::to_string(int(run.export_clip_s)) + " s clip");
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::clock_t c0 = std::clock();
+  Result<std::vector<FrameState>> frames = simulate(spec, h.head.rig.eyeballs());
+  if (frames) {
+    run.export_frames = frames->size();
+    const Animation anim{spec.fps, std::move(*frames)};
+    if (Result<GlbReport> r = write_animation_glb(glb.string(), h.head, h.engine(LidMethod::palpebra), anim)) {
+      run.export_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      run.export_cpu_s = double(std::clock() - c0) / CLOCKS_PER_SEC;
+      run.export_report = *r;
     }
-    std::error_code ec;
-    std::filesystem::remove(glb, ec);
-    if (export_s < 0) notes.push_back("export timing failed");
   }
+  std::error_code ec;
+  std::filesystem::remove(glb, ec);
+  if (run.export_s < 0) run.notes.push_back("export timing failed");
+}
 
-  // --- per-frame cases, timed together
-  std::vector<TimedCase> cases;
-  std::vector<CaseInfo> info;
+// The per-frame cases, timed together: per head the lid methods and the
+// baselines; on the first head the behaviour engine and the render.
+bool time_frame_cases(const BenchOptions& o, BenchRun& run) {
+  std::vector<TimedCase>& cases = run.cases;
+  std::vector<CaseInfo>& info = run.info;
   auto add = [&](const bench::BenchHead& h, std::string name, std::string kind, std::function<void(long long)> f) {
     cases.push_back(TimedCase{h.name + "/" + name, std::move(f)});
     info.push_back({h.name, std::move(kind), h.vertex_count(),
                     h.engine(LidMethod::palpebra).touched_without_expression().size()});
   };
-  for (auto& hp : heads) {
+  for (auto& hp : run.heads) {
     bench::BenchHead* h = hp.get();
     for (size_t m = 0; m < bench::kBenchMethods.size(); ++m)
       add(*h, lid_method_name(bench::kBenchMethods[m]), "lids", [h, m](long long f) { bench::lids_frame(*h, m, f); });
@@ -191,11 +233,11 @@ int run_bench(const BenchOptions& o) {
     add(*h, "naive-waters", "baseline", [h](long long f) { bench::naive_waters_frame(*h, f); });
     add(*h, "memcpy-touched", "baseline", [h](long long) { bench::memcpy_touched_frame(*h); });
   }
-  bench::BenchHead& main_head = *heads.front();
+  bench::BenchHead& main_head = *run.heads.front();
   auto behaviour = bench::make_bench_behaviour(main_head.head, 1);
   if (!behaviour) {
     std::fprintf(stderr, "palpebra bench: behaviour: %s\n", behaviour.error().message.c_str());
-    return 1;
+    return false;
   }
   auto behaviour_engine = std::make_shared<BehaviourEngine>(std::move(*behaviour));
   auto sink = std::make_shared<double>(0);
@@ -203,97 +245,106 @@ int run_bench(const BenchOptions& o) {
     const FrameState f = behaviour_engine->step();
     *sink += f.gaze.eye[0].yaw_deg + f.blink[0];
   });
-  std::string gl;
   if (o.render) {
     auto rc = make_render_case(main_head);
     if (!rc) {
-      notes.push_back("render skipped: " + rc.error().message);
+      run.notes.push_back("render skipped: " + rc.error().message);
     } else {
-      gl = (*rc)->renderer->gl_description();
+      run.gl = (*rc)->renderer->gl_description();
       std::shared_ptr<RenderCase> r = *rc;
       add(main_head, "render-1280x720", "render", [r](long long f) { render_frame(*r, f); });
     }
   }
-  TimerOptions to;
-  to.batch_s = quick ? 0.01 : 0.1;
-  to.rounds = quick ? 3 : 9;
-  log("timing " + std::to_string(cases.size()) + " cases, " + std::to_string(to.rounds) + " rounds");
-  time_cases(cases, to);
+  run.to.batch_s = o.quick ? 0.01 : 0.1;
+  run.to.rounds = o.quick ? 3 : 9;
+  progress("timing " + std::to_string(cases.size()) + " cases, " + std::to_string(run.to.rounds) + " rounds");
+  time_cases(cases, run.to);
+  return true;
+}
 
-  // --- crowds: the full-resolution head posed (CPU skinning), the same at a
-  // crowd level of detail (the built-in head at 3 mm lid edges), and the
-  // drive-only mode (eye rotations + lid drive for GPU skinning, no vertices).
-  const int crowd_heads = o.crowd_heads > 0 ? o.crowd_heads : (quick ? 16 : 64);
-  struct CrowdResult {
-    std::string key, label, head;
-    bench::CrowdMode mode;
-    size_t vertices = 0, touched = 0;
-    double hfps = 0;
-  };
-  std::vector<CrowdResult> crowds;
+// The crowds: the full-resolution head posed (CPU skinning), the same at a
+// crowd level of detail (the built-in head at 3 mm lid edges), and the
+// drive-only mode (eye rotations + lid drive for GPU skinning, no vertices).
+bool time_crowds(const BenchOptions& o, BenchRun& run) {
+  const int crowd_heads = run.crowd_heads = o.crowd_heads > 0 ? o.crowd_heads : (o.quick ? 16 : 64);
   std::unique_ptr<bench::BenchHead> lod_head;
   {
-    log("preparing the crowd level of detail (built-in head, lid edge 3 mm)");
+    progress("preparing the crowd level of detail (built-in head, lid edge 3 mm)");
     auto h = bench::make_builtin_bench_head(3.0f, "builtin-3mm");
     if (h) lod_head = std::move(*h);
-    else notes.push_back("crowd LOD skipped: " + h.error().message);
+    else run.notes.push_back("crowd LOD skipped: " + h.error().message);
   }
   auto time_crowd = [&](const bench::BenchHead& h, bench::CrowdMode mode, std::string key, std::string label) -> bool {
-    log("crowd (" + label + ") of " + std::to_string(crowd_heads) + " heads on " + std::to_string(o.threads) +
+    progress("crowd (" + label + ") of " + std::to_string(crowd_heads) + " heads on " + std::to_string(o.threads) +
         " threads");
     auto crowd = bench::Crowd::create(h, LidMethod::palpebra, crowd_heads, mode);
     if (!crowd) {
       std::fprintf(stderr, "palpebra bench: crowd: %s\n", crowd.error().message.c_str());
       return false;
     }
-    const double hfps = bench::crowd_rate(*crowd, o.threads, 2 * to.batch_s, to.rounds);
-    crowds.push_back({std::move(key), std::move(label), h.name, mode, h.vertex_count(),
-                      h.engine(LidMethod::palpebra).touched_without_expression().size(), hfps});
+    const double hfps = bench::crowd_rate(*crowd, o.threads, 2 * run.to.batch_s, run.to.rounds);
+    run.crowds.push_back({std::move(key), std::move(label), h.name, mode, h.vertex_count(),
+                          h.engine(LidMethod::palpebra).touched_without_expression().size(), hfps});
     return true;
   };
-  if (!time_crowd(main_head, bench::CrowdMode::pose, "crowd", "pose, full resolution")) return 1;
-  if (lod_head && !time_crowd(*lod_head, bench::CrowdMode::pose, "crowd_lod", "pose, LOD 3 mm lid edges")) return 1;
-  if (!time_crowd(main_head, bench::CrowdMode::drive, "crowd_drive", "drive only, for GPU skinning")) return 1;
-  const double crowd_hfps = crowds.front().hfps;
+  bench::BenchHead& main_head = *run.heads.front();
+  if (!time_crowd(main_head, bench::CrowdMode::pose, "crowd", "pose, full resolution")) return false;
+  if (lod_head && !time_crowd(*lod_head, bench::CrowdMode::pose, "crowd_lod", "pose, LOD 3 mm lid edges")) return false;
+  if (!time_crowd(main_head, bench::CrowdMode::drive, "crowd_drive", "drive only, for GPU skinning")) return false;
+  return true;
+}
 
-  // --- soak/jitter: one long session, every frame timed (soak_jitter.hpp)
-  const long long jitter_frames = quick ? 600 : 6000;
-  log("soak jitter: " + std::to_string(jitter_frames) + " frames of behaviour + pose, each timed");
+// Soak/jitter: one long session, every frame timed (soak_jitter.hpp).
+void time_soak_jitter(const BenchOptions& o, BenchRun& run) {
+  const bench::BenchHead& main_head = *run.heads.front();
+  const long long jitter_frames = o.quick ? 600 : 6000;
+  progress("soak jitter: " + std::to_string(jitter_frames) + " frames of behaviour + pose, each timed");
   Result<SoakJitter> jitter = measure_soak_jitter(main_head.head, main_head.engine(LidMethod::palpebra), jitter_frames, 3);
-  if (!jitter) notes.push_back("soak jitter skipped: " + jitter.error().message);
+  if (jitter) run.jitter = *jitter;
+  else run.notes.push_back("soak jitter skipped: " + jitter.error().message);
+}
 
-  // --- ratios and targets
-  nlohmann::ordered_json by_head = nlohmann::ordered_json::object();
-  std::map<std::string, std::map<std::string, double>> ratio;
-  for (const auto& h : heads) {
+// The ratios (same run) per head, and the targets they are held to.
+void compute_targets(const BenchOptions& o, BenchRun& run) {
+  const std::vector<TimedCase>& cases = run.cases;
+  auto& ratio = run.ratio;
+  const bench::BenchHead& main_head = *run.heads.front();
+  for (const auto& h : run.heads) {
     const double p = find_case(cases, h->name + "/palpebra")->median_ns();
     auto r = [&](const char* c) { return find_case(cases, h->name + "/" + c)->median_ns(); };
     ratio[h->name] = {{"palpebra_vs_memcpy", p / r("memcpy-touched")},
                       {"dense_blendshapes_vs_palpebra", r("dense-blendshapes") / p},
                       {"naive_waters_vs_palpebra", r("naive-waters") / p}};
-    by_head[h->name] = ratio[h->name];
+    run.by_head[h->name] = ratio[h->name];
   }
-  const std::string ratio_head = ratio.count("ict") ? "ict" : "builtin";
-  const double behaviour_x = (1.0 / 60) / (find_case(cases, main_head.name + "/behaviour")->median_ns() * 1e-9);
-  std::vector<Target> targets;
-  for (const auto& h : heads)
+  const std::string ratio_head = run.ratio_head = ratio.count("ict") ? "ict" : "builtin";
+  run.behaviour_x = (1.0 / 60) / (find_case(cases, main_head.name + "/behaviour")->median_ns() * 1e-9);
+  std::vector<Target>& targets = run.targets;
+  for (const auto& h : run.heads)
     if (h->name == "builtin" || h->name == "ict")
       targets.push_back({"palpebra / memcpy-touched", h->name, ratio[h->name]["palpebra_vs_memcpy"], 2, true});
   targets.push_back({"dense-blendshapes / palpebra", ratio_head, ratio[ratio_head]["dense_blendshapes_vs_palpebra"], 10});
   targets.push_back({"naive-waters / palpebra", ratio_head, ratio[ratio_head]["naive_waters_vs_palpebra"], 100});
-  targets.push_back({"crowd head-frames/s (" + std::to_string(o.threads) + " threads)", "builtin", crowd_hfps, 1e5});
-  for (size_t i = 1; i < crowds.size(); ++i)
-    targets.push_back({"crowd head-frames/s, " + crowds[i].label, crowds[i].head, crowds[i].hfps, 1e5});
-  targets.push_back({"behaviour engine x real time", "builtin", behaviour_x, 1e5});
-  if (jitter) targets.push_back({"soak frame max / median (CPU time)", main_head.name, jitter->cpu.max_over_median(), 10, true});
-  if (ratio_head != "ict") notes.push_back("the dense and naive targets are for the ICT head; shown on the built-in head");
+  targets.push_back({"crowd head-frames/s (" + std::to_string(o.threads) + " threads)", "builtin", run.crowds.front().hfps, 1e5});
+  for (size_t i = 1; i < run.crowds.size(); ++i)
+    targets.push_back({"crowd head-frames/s, " + run.crowds[i].label, run.crowds[i].head, run.crowds[i].hfps, 1e5});
+  targets.push_back({"behaviour engine x real time", "builtin", run.behaviour_x, 1e5});
+  if (run.jitter)
+    targets.push_back({"soak frame max / median (CPU time)", main_head.name, run.jitter->cpu.max_over_median(), 10, true});
+  if (ratio_head != "ict") run.notes.push_back("the dense and naive targets are for the ICT head; shown on the built-in head");
+}
 
-  // --- table
+// The table on stdout.
+void print_report(const BenchOptions& o, const BenchRun& run) {
+  const bool quick = o.quick;
+  const std::vector<TimedCase>& cases = run.cases;
+  const std::vector<CaseInfo>& info = run.info;
+  const bench::BenchHead& main_head = *run.heads.front();
   const std::string cpu = cpu_model();
   const unsigned cores = std::thread::hardware_concurrency();
   std::printf("palpebra bench%s: medians of %d rounds\nCPU: %s (%u hardware threads)\n", quick ? " --quick" : "",
-              to.rounds, cpu.c_str(), cores);
-  if (!gl.empty()) std::printf("GL: %s\n", gl.c_str());
+              run.to.rounds, cpu.c_str(), cores);
+  if (!run.gl.empty()) std::printf("GL: %s\n", run.gl.c_str());
   std::printf("\n%-12s %8s %8s  %-18s %14s %14s %14s\n", "head", "vertices", "touched", "case", "ns/frame", "min",
               "max");
   for (size_t i = 0; i < cases.size(); ++i) {
@@ -304,105 +355,125 @@ int run_bench(const BenchOptions& o) {
   }
   std::printf("\nmemcpy-touched copies %zu bytes per frame on %s\n", bench::memcpy_touched_bytes(main_head),
               main_head.name.c_str());
-  for (const CrowdResult& c : crowds)
+  for (const CrowdResult& c : run.crowds)
     std::printf("crowd (%s): %d heads of %s (%zu vertices, %zu touched) on %d threads: %.0f head-frames/s\n",
-                c.label.c_str(), crowd_heads, c.head.c_str(), c.vertices, c.touched, o.threads, c.hfps);
+                c.label.c_str(), run.crowd_heads, c.head.c_str(), c.vertices, c.touched, o.threads, c.hfps);
   std::printf("  pose: behaviour step + EyelidEngine::pose (globes, lids, normals) into each head's own mesh\n"
               "  drive: behaviour step + both eyes' rotation matrices + each lid's contraction, blink, yaw;\n"
               "         no vertex posed on the CPU (for a GPU that skins with the engine's weights)\n");
-  std::printf("behaviour engine: %.0fx real time\n", behaviour_x);
-  if (auto_rig_ms >= 0) std::printf("auto-rig (ict): %.1f ms\n", auto_rig_ms);
-  if (export_s >= 0)
+  std::printf("behaviour engine: %.0fx real time\n", run.behaviour_x);
+  if (run.auto_rig_ms >= 0) std::printf("auto-rig (ict): %.1f ms\n", run.auto_rig_ms);
+  if (run.export_s >= 0)
     std::printf("export: a %.0f s clip at 60 fps (%zu frames) simulated and written as .glb in %.1f s (%.1f s CPU); "
                 "%zu morph targets, fit %.4f mm RMS, %.4f mm max; %zu poses in %zu pass%s\n",
-                export_clip_s, export_frames, export_s, export_cpu_s, export_report.targets, export_report.rms_mm,
-                export_report.max_mm, export_report.posed_frames, export_report.passes,
-                export_report.passes == 1 ? "" : "es");
-  if (jitter)
-    for (const auto& [clock, t] : {std::pair{"CPU", jitter->cpu}, std::pair{"wall", jitter->wall}})
+                run.export_clip_s, run.export_frames, run.export_s, run.export_cpu_s, run.export_report.targets,
+                run.export_report.rms_mm, run.export_report.max_mm, run.export_report.posed_frames,
+                run.export_report.passes, run.export_report.passes == 1 ? "" : "es");
+  if (run.jitter)
+    for (const auto& [clock, t] : {std::pair{"CPU", run.jitter->cpu}, std::pair{"wall", run.jitter->wall}})
       std::printf("soak jitter (%s): %lld frames of behaviour + pose: median %.0f ns, p99 %.0f ns, max %.0f ns "
                   "(max/median %.2f)\n",
-                  clock, jitter->frames, t.median_ns, t.p99_ns, t.max_ns, t.max_over_median());
+                  clock, run.jitter->frames, t.median_ns, t.p99_ns, t.max_ns, t.max_over_median());
   std::printf("\nratios (same run):\n");
-  for (const auto& [head, r] : ratio)
+  for (const auto& [head, r] : run.ratio)
     std::printf("  %-12s palpebra/memcpy %.2f   dense/palpebra %.2f   naive-waters/palpebra %.1f\n", head.c_str(),
                 r.at("palpebra_vs_memcpy"), r.at("dense_blendshapes_vs_palpebra"), r.at("naive_waters_vs_palpebra"));
   std::printf("\ntargets:\n");
-  for (const Target& t : targets)
+  for (const Target& t : run.targets)
     std::printf("  %-4s %-40s %-8s %12.2f  (%s %g)\n", t.met() ? "met" : "MISS", t.what.c_str(), t.head.c_str(),
                 t.value, t.at_most ? "<=" : ">=", t.bound);
-  for (const std::string& n : notes) std::printf("note: %s\n", n.c_str());
+  for (const std::string& n : run.notes) std::printf("note: %s\n", n.c_str());
+}
 
-  // --- JSON
-  if (!o.json.empty()) {
-    nlohmann::ordered_json j;
-    j["machine"] = {{"cpu", cpu}, {"hardware_threads", cores}};
-    j["settings"] = {{"quick", quick}, {"rounds", to.rounds}, {"batch_s", to.batch_s}, {"threads", o.threads}};
-    if (!gl.empty()) j["settings"]["gl"] = gl;
-    j["heads"] = nlohmann::ordered_json::array();
-    for (const auto& h : heads)
-      j["heads"].push_back({{"name", h->name},
-                            {"vertices", h->vertex_count()},
-                            {"triangles", h->head.mesh.triangle_count()},
-                            {"touched_palpebra", h->engine(LidMethod::palpebra).touched_vertices().size()},
-                            {"memcpy_touched_bytes", bench::memcpy_touched_bytes(*h)}});
-    j["cases"] = nlohmann::ordered_json::array();
-    for (size_t i = 0; i < cases.size(); ++i)
-      j["cases"].push_back({{"name", cases[i].name},
-                            {"head", info[i].head},
-                            {"kind", info[i].kind},
-                            {"vertices", info[i].vertices},
-                            {"touched_palpebra", info[i].touched},
-                            {"ns_per_frame", cases[i].median_ns()},
-                            {"min_ns", cases[i].min_ns()},
-                            {"max_ns", cases[i].max_ns()},
-                            {"iterations_per_round", cases[i].iterations}});
-    j["ratios"] = ratio[ratio_head];
-    j["ratios"]["head"] = ratio_head;
-    j["ratios_by_head"] = by_head;
-    for (const CrowdResult& c : crowds)
-      j[c.key] = {{"head", c.head},          {"mode", bench::crowd_mode_name(c.mode)},
-                  {"label", c.label},        {"vertices", c.vertices},
-                  {"touched", c.touched},    {"heads", crowd_heads},
-                  {"threads", o.threads},    {"head_frames_per_s", c.hfps}};
-    j["behaviour"] = {{"realtime_x", behaviour_x}};
-    if (jitter)
-      j["soak_jitter"] = {{"head", main_head.name},
-                          {"frames", jitter->frames},
-                          {"median_ns", jitter->cpu.median_ns},
-                          {"p99_ns", jitter->cpu.p99_ns},
-                          {"max_ns", jitter->cpu.max_ns},
-                          {"max_over_median", jitter->cpu.max_over_median()},
-                          {"wall_median_ns", jitter->wall.median_ns},
-                          {"wall_p99_ns", jitter->wall.p99_ns},
-                          {"wall_max_ns", jitter->wall.max_ns},
-                          {"wall_max_over_median", jitter->wall.max_over_median()}};
-    if (auto_rig_ms >= 0) j["auto_rig"] = {{"head", "ict"}, {"ms", auto_rig_ms}};
-    if (export_s >= 0)
-      j["export"] = {{"head", heads.front()->name},
-                     {"clip_s", export_clip_s},
-                     {"fps", 60},
-                     {"frames", export_frames},
-                     {"wall_s", export_s},
-                     {"cpu_s", export_cpu_s},
-                     {"targets", export_report.targets},
-                     {"named_targets", export_report.named_targets},
-                     {"rms_mm", export_report.rms_mm},
-                     {"max_mm", export_report.max_mm},
-                     {"sampled_frames", export_report.sampled_frames},
-                     {"posed_frames", export_report.posed_frames},
-                     {"passes", export_report.passes}};
-    j["targets"] = nlohmann::ordered_json::array();
-    for (const Target& t : targets)
-      j["targets"].push_back({{"what", t.what}, {"head", t.head}, {"value", t.value},
-                              {t.at_most ? "at_most" : "at_least", t.bound}, {"met", t.met()}});
-    j["notes"] = notes;
-    if (auto ok = io::write_bytes_atomically(o.json, j.dump(2) + "\n"); !ok) {
-      std::fprintf(stderr, "palpebra bench: %s\n", ok.error().message.c_str());
-      return 1;
-    }
+// The same results as JSON to --json (when given).
+bool write_json(const BenchOptions& o, const BenchRun& run) {
+  if (o.json.empty()) return true;
+  const std::vector<TimedCase>& cases = run.cases;
+  const std::vector<CaseInfo>& info = run.info;
+  const bench::BenchHead& main_head = *run.heads.front();
+  const int crowd_heads = run.crowd_heads;
+  nlohmann::ordered_json j;
+  j["machine"] = {{"cpu", cpu_model()}, {"hardware_threads", std::thread::hardware_concurrency()}};
+  j["settings"] = {{"quick", o.quick}, {"rounds", run.to.rounds}, {"batch_s", run.to.batch_s}, {"threads", o.threads}};
+  if (!run.gl.empty()) j["settings"]["gl"] = run.gl;
+  j["heads"] = nlohmann::ordered_json::array();
+  for (const auto& h : run.heads)
+    j["heads"].push_back({{"name", h->name},
+                          {"vertices", h->vertex_count()},
+                          {"triangles", h->head.mesh.triangle_count()},
+                          {"touched_palpebra", h->engine(LidMethod::palpebra).touched_vertices().size()},
+                          {"memcpy_touched_bytes", bench::memcpy_touched_bytes(*h)}});
+  j["cases"] = nlohmann::ordered_json::array();
+  for (size_t i = 0; i < cases.size(); ++i)
+    j["cases"].push_back({{"name", cases[i].name},
+                          {"head", info[i].head},
+                          {"kind", info[i].kind},
+                          {"vertices", info[i].vertices},
+                          {"touched_palpebra", info[i].touched},
+                          {"ns_per_frame", cases[i].median_ns()},
+                          {"min_ns", cases[i].min_ns()},
+                          {"max_ns", cases[i].max_ns()},
+                          {"iterations_per_round", cases[i].iterations}});
+  j["ratios"] = run.ratio.at(run.ratio_head);
+  j["ratios"]["head"] = run.ratio_head;
+  j["ratios_by_head"] = run.by_head;
+  for (const CrowdResult& c : run.crowds)
+    j[c.key] = {{"head", c.head},          {"mode", bench::crowd_mode_name(c.mode)},
+                {"label", c.label},        {"vertices", c.vertices},
+                {"touched", c.touched},    {"heads", crowd_heads},
+                {"threads", o.threads},    {"head_frames_per_s", c.hfps}};
+  j["behaviour"] = {{"realtime_x", run.behaviour_x}};
+  if (run.jitter) {
+    const SoakJitter& jitter = *run.jitter;
+    j["soak_jitter"] = {{"head", main_head.name},
+                        {"frames", jitter.frames},
+                        {"median_ns", jitter.cpu.median_ns},
+                        {"p99_ns", jitter.cpu.p99_ns},
+                        {"max_ns", jitter.cpu.max_ns},
+                        {"max_over_median", jitter.cpu.max_over_median()},
+                        {"wall_median_ns", jitter.wall.median_ns},
+                        {"wall_p99_ns", jitter.wall.p99_ns},
+                        {"wall_max_ns", jitter.wall.max_ns},
+                        {"wall_max_over_median", jitter.wall.max_over_median()}};
   }
-  return 0;
+  if (run.auto_rig_ms >= 0) j["auto_rig"] = {{"head", "ict"}, {"ms", run.auto_rig_ms}};
+  if (run.export_s >= 0)
+    j["export"] = {{"head", run.heads.front()->name},
+                   {"clip_s", run.export_clip_s},
+                   {"fps", 60},
+                   {"frames", run.export_frames},
+                   {"wall_s", run.export_s},
+                   {"cpu_s", run.export_cpu_s},
+                   {"targets", run.export_report.targets},
+                   {"named_targets", run.export_report.named_targets},
+                   {"rms_mm", run.export_report.rms_mm},
+                   {"max_mm", run.export_report.max_mm},
+                   {"sampled_frames", run.export_report.sampled_frames},
+                   {"posed_frames", run.export_report.posed_frames},
+                   {"passes", run.export_report.passes}};
+  j["targets"] = nlohmann::ordered_json::array();
+  for (const Target& t : run.targets)
+    j["targets"].push_back({{"what", t.what}, {"head", t.head}, {"value", t.value},
+                            {t.at_most ? "at_most" : "at_least", t.bound}, {"met", t.met()}});
+  j["notes"] = run.notes;
+  if (auto ok = io::write_bytes_atomically(o.json, j.dump(2) + "\n"); !ok) {
+    std::fprintf(stderr, "palpebra bench: %s\n", ok.error().message.c_str());
+    return false;
+  }
+  return true;
+}
+
+int run_bench(const BenchOptions& o) {
+  BenchRun run;
+  if (!check_arguments(o, run)) return 1;
+  if (!prepare_heads(o, run)) return 1;
+  time_export(o, run);
+  if (!time_frame_cases(o, run)) return 1;
+  if (!time_crowds(o, run)) return 1;
+  time_soak_jitter(o, run);
+  compute_targets(o, run);
+  print_report(o, run);
+  return write_json(o, run) ? 0 : 1;
 }
 
 }  // namespace

@@ -4,7 +4,8 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "palpebra/expressions/emotions.hpp"
+#include "palpebra/expressions/emotion.hpp"
+#include "palpebra/expressions/expression_text.hpp"
 #include "viewer_app.hpp"
 
 namespace palpebra::viewer {

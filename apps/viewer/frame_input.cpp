@@ -9,6 +9,7 @@
 #include "look_around.hpp"
 #include "mouse_gaze.hpp"
 #include "palpebra/eyes/eye_pose.hpp"
+#include "palpebra/eyes/gaze.hpp"
 #include "viewer_app.hpp"
 
 namespace palpebra::viewer {
