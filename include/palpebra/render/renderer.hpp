@@ -91,7 +91,11 @@ class Renderer {
   Result<void> set_mesh(const Mesh& mesh, const HeadRig& rig);
   // Sends positions and normals of `changed` vertices of `mesh` (same topology as
   // set_mesh's) in contiguous runs; indices out of range are an Error. A mesh
-  // without normals keeps set_mesh's normals for those vertices.
+  // without normals keeps set_mesh's normals for those vertices. `changed` may
+  // come in any order; a list already ascending without repeats (sorted once
+  // when it is made, as EyelidEngine::touched_vertices is) is sent as it is,
+  // without a copy or a sort. frame_upload.hpp poses, uploads and sets the
+  // gaze in one call.
   Result<void> update_vertices(const Mesh& mesh, std::span<const uint32_t> changed);
   // Each eye's line of sight, for the iris pattern, limbus and highlights.
   void set_eye_gaze(const Gaze& gaze);
