@@ -37,7 +37,7 @@ seeds_of() {
     behaviour_toml) echo tests/data/behaviour/*.toml tests/data/bad-inputs/spec_*.toml ;;
     behaviour_json) echo tests/data/bad-inputs/spec_*.json ;;
     gaze_csv) echo tests/data/bad-inputs/gaze_*.csv ;;
-    livelink_csv) echo tests/data/bad-inputs/livelink_*.csv ;;
+    livelink_csv) echo tests/data/bad-inputs/livelink_*.csv tests/data/livelink/*.csv ;;
   esac
 }
 

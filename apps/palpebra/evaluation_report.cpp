@@ -200,9 +200,16 @@ std::string accuracy_markdown(const json& r, const std::string& figure) {
       if (sh.contains("palpebra_below_thesis_methods_at_person_scaled_gaze") &&
           !sh["palpebra_below_thesis_methods_at_person_scaled_gaze"].get<bool>()) {
         const json& m = sh["methods"];
-        common += " " + sh["shape"].get<std::string>() + " (palpebra " + num(m["palpebra"]["rms_at_person_scaled_gaze_mm"], 3) +
-                  " vs eye-muscle " + num(m["eye-muscle"]["rms_at_person_scaled_gaze_mm"], 3) + ", waters-linear " +
-                  num(m["waters-linear"]["rms_at_person_scaled_gaze_mm"], 3) + " mm)";
+        // Appended piecewise: GCC 12 warns a false -Wrestrict on " " + std::string&& (its PR 105651).
+        common += ' ';
+        common += sh["shape"].get<std::string>();
+        common += " (palpebra ";
+        common += num(m["palpebra"]["rms_at_person_scaled_gaze_mm"], 3);
+        common += " vs eye-muscle ";
+        common += num(m["eye-muscle"]["rms_at_person_scaled_gaze_mm"], 3);
+        common += ", waters-linear ";
+        common += num(m["waters-linear"]["rms_at_person_scaled_gaze_mm"], 3);
+        common += " mm)";
       }
     s << "Each method is fitted at its own best gaze; at one common gaze (the person-scaled angle) palpebra is "
       << (common.empty() ? std::string("also below both on every gaze shape.") : "not below both on:" + common + ".")

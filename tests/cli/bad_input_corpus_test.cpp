@@ -50,8 +50,8 @@ TEST(BadInputCorpus, EveryCaseGivesItsErrorANonZeroExitAndNoOutput) {
     const fs::path input = fs::path(PALPEBRA_TEST_DATA_DIR) / "bad-inputs" / c.input;
     const fs::path out = cli_scratch("corpus_out_" + std::to_string(n++) + ".out");
     fs::remove(out);
-    std::string cmd = replace_all(c.command, "FILE", "'" + input.string() + "'");
-    cmd = replace_all(cmd, "OUT", "'" + out.string() + "'");
+    std::string cmd = replace_all(c.command, "FILE", shell_quoted(input));
+    cmd = replace_all(cmd, "OUT", shell_quoted(out));
     const auto r = run_cli(cmd);
     EXPECT_NE(r.exit_code, 0) << cmd;
     EXPECT_NE(r.err.find(c.expect), std::string::npos) << cmd << "\nexpected: " << c.expect << "\ngot: " << r.err;

@@ -84,9 +84,10 @@ TEST(EvaluateCommand, WritesTheReportWithEveryContractKeyAndMeasuredValues) {
       // The same comparison at one common gaze (person-scaled): reported, and explained where palpebra is not below.
       if (sh["kind"] == "gaze") {
         EXPECT_TRUE(sh["methods"]["palpebra"]["rms_at_person_scaled_gaze_mm"].is_number());
-        if (!sh["palpebra_below_thesis_methods_at_person_scaled_gaze"].get<bool>())
+        if (!sh["palpebra_below_thesis_methods_at_person_scaled_gaze"].get<bool>()) {
           EXPECT_NE(scan["at_person_scaled_gaze_note"].get<std::string>().find(sh["shape"].get<std::string>()),
                     std::string::npos);
+        }
       }
       // palpebra below both thesis methods, or the report says where and why.
       if (!sh["palpebra_below_thesis_methods"].get<bool>()) {

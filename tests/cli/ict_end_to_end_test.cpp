@@ -64,9 +64,12 @@ TEST(IctEndToEnd, PoseWithEachMethod) {
         EXPECT_TRUE(e[f].is_number() && std::isfinite(e[f].get<double>())) << method << " " << eye << "." << f;
       EXPECT_GT(e["aperture_mm"].get<double>(), 5.0) << method << " " << eye;       // an open eye
       EXPECT_GT(e["fissure_width_mm"].get<double>(), 20.0) << method << " " << eye;  // an adult's ~28 mm
-      if (std::string(method) != "eyeball-only")
+      if (std::string(method) != "eyeball-only") {
         EXPECT_NEAR(e["upper_lid_mm"].get<double>(), 1.8, 0.1) << method << " " << eye;
-      if (std::string(method) == "palpebra") EXPECT_GE(e["min_clearance_mm"].get<double>(), 0.0) << eye;
+      }
+      if (std::string(method) == "palpebra") {
+        EXPECT_GE(e["min_clearance_mm"].get<double>(), 0.0) << eye;
+      }
     }
     if (std::string(method) == "eyeball-only") continue;  // its lids do not blink
     const auto shut = run_cli(std::string("pose --method ") + method + " --blink 1 --json " + ict_args());

@@ -11,12 +11,13 @@
 
 using palpebra::test::cli_scratch;
 using palpebra::test::run_cli;
+using palpebra::test::shell_quoted;
 
 namespace {
 std::string quad_obj() {
   const auto p = cli_scratch("limits_quad.obj");
   std::ofstream(p) << "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n";
-  return "'" + p.string() + "'";
+  return shell_quoted(p);
 }
 }  // namespace
 

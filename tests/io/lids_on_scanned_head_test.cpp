@@ -151,9 +151,10 @@ void expect_lids_stay_off_the_midline(const Head& h, const char* head_name) {
   // medial canthus, inside the upper band's 8.4 + 10 mm).
   for (const LidRegions& r : *regions)
     for (size_t i = 0; i < r.vertices.size(); ++i)
-      if (std::abs(across.dot(h.mesh.positions[r.vertices[i]] - mid)) < 3.f)
+      if (std::abs(across.dot(h.mesh.positions[r.vertices[i]] - mid)) < 3.f) {
         EXPECT_EQ(band_falloff(r.band[i]) * canthal_taper(r.canthal[i]), 0.f)
             << head_name << ": lid-region vertex " << r.vertices[i] << " on the mid-sagittal plane has a lid weight";
+      }
 
   Mesh out = h.mesh;
   for (LidMethod m : {LidMethod::eyeball_only, LidMethod::waters_linear, LidMethod::eye_muscle, LidMethod::palpebra}) {
