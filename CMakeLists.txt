@@ -48,6 +48,7 @@ add_subdirectory(src/io)
 add_subdirectory(src/render)
 # --- applications
 add_subdirectory(apps/palpebra)
+add_subdirectory(apps/make_ict_asset)
 if(TARGET palpebra_render AND PALPEBRA_BUILD_VIEWER)
   add_subdirectory(apps/viewer)
 endif()

@@ -17,3 +17,8 @@ palpebra_warnings(palpebra_cli)
 get_filename_component(PALPEBRA_DEFAULT_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" ABSOLUTE)
 target_compile_definitions(palpebra_cli PRIVATE PALPEBRA_DEFAULT_SHARED_DIR="${PALPEBRA_DEFAULT_SHARED_DIR}")
 install(TARGETS palpebra_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The shipped scanned head (the default head) and its licence: share/palpebra/heads,
+# found beside the executable (palpebra/io/data_dir.hpp).
+install(FILES ${PROJECT_SOURCE_DIR}/assets/heads/ict-facekit.glb ${PROJECT_SOURCE_DIR}/assets/heads/ICT-FaceKit-LICENSE
+              ${PROJECT_SOURCE_DIR}/assets/heads/README.md
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/palpebra/heads)

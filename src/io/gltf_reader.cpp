@@ -141,6 +141,12 @@ Result<void> precheck_json(const std::string& json_text, const std::string& name
         if (prim.contains("attributes") && prim["attributes"].is_object())
           for (auto& [key, value] : prim["attributes"].items())
             if (auto r = check_ref(value, field + ".attributes." + key, "accessors"); !r) return r;
+        if (prim.contains("targets") && prim["targets"].is_array())
+          for (size_t k = 0; k < prim["targets"].size(); ++k)
+            if (prim["targets"][k].is_object())
+              for (auto& [key, value] : prim["targets"][k].items())
+                if (auto r = check_ref(value, field + ".targets[" + std::to_string(k) + "]." + key, "accessors"); !r)
+                  return r;
       }
     }
   if (auto accessors = j.find("accessors"); accessors != j.end() && accessors->is_array())
@@ -148,6 +154,20 @@ Result<void> precheck_json(const std::string& json_text, const std::string& name
       if ((*accessors)[a].is_object() && (*accessors)[a].contains("bufferView"))
         if (auto r = check_ref((*accessors)[a]["bufferView"], "accessors[" + std::to_string(a) + "].bufferView", "bufferViews"); !r)
           return r;
+  if (auto accessors = j.find("accessors"); accessors != j.end() && accessors->is_array())
+    for (size_t a = 0; a < accessors->size(); ++a) {
+      const auto& acc = (*accessors)[a];
+      if (!acc.is_object() || !acc.contains("sparse") || !acc["sparse"].is_object()) continue;
+      for (const char* part : {"indices", "values"}) {
+        const auto& sp = acc["sparse"];
+        const std::string f = "accessors[" + std::to_string(a) + "].sparse." + part;
+        if (!sp.contains(part) || !sp[part].is_object())
+          return Error{name + ": " + f + " is missing, expected an object with a bufferView"};
+        if (!sp[part].contains("bufferView"))
+          return Error{name + ": " + f + ".bufferView is missing, expected a bufferView index"};
+        if (auto r = check_ref(sp[part]["bufferView"], f + ".bufferView", "bufferViews"); !r) return r;
+      }
+    }
   if (auto views = j.find("bufferViews"); views != j.end() && views->is_array())
     for (size_t v = 0; v < views->size(); ++v)
       if ((*views)[v].is_object() && (*views)[v].contains("buffer"))
@@ -164,10 +184,12 @@ class GltfReader {
   GltfReader(const tinygltf::Model& model, const std::string& name, double scale, const LoadLimits& limits)
       : m_(model), name_(name), scale_(scale), limits_(limits) {}
 
-  Result<Mesh> run() {
+  Result<MeshWithTargets> run() {
     try {
       traverse_scene();
-      return finish();
+      Result<Mesh> mesh = finish();
+      if (!mesh) return mesh.error();
+      return MeshWithTargets{std::move(*mesh), std::move(targets_)};
     } catch (const Failure& f) {
       return Error{f.what()};
     } catch (const std::bad_alloc&) {
@@ -286,7 +308,6 @@ class GltfReader {
                     const char* expected_types) const {
     const tinygltf::Accessor& a = accessor(index, field);
     const std::string acc = "accessor " + std::to_string(index);
-    if (a.sparse.isSparse) fail(field, acc + " is sparse, expected a plain (non-sparse) accessor");
     const int want_type = components == 1 ? TINYGLTF_TYPE_SCALAR : components == 2 ? TINYGLTF_TYPE_VEC2 : TINYGLTF_TYPE_VEC3;
     if (a.type != want_type)
       fail(field, acc + " has type " + type_name(a.type) + ", expected " + type_name(want_type));
@@ -336,7 +357,83 @@ class GltfReader {
     return v;
   }
 
-  // Float vectors (FLOAT, or normalized unsigned byte/short when `allow_normalized`).
+  // The bytes [offset, offset + length) of buffer view `view`, checked to lie
+  // within the view and its buffer; `what` names the field ("accessor 5 sparse.indices").
+  const unsigned char* checked_bytes(int view, long long offset, size_t length, const std::string& field,
+                                     const std::string& what) const {
+    if (view < 0 || view >= static_cast<int>(m_.bufferViews.size()))
+      fail(field, what + ".bufferView " + std::to_string(view) + " does not exist, expected an index < " +
+                      std::to_string(m_.bufferViews.size()));
+    const tinygltf::BufferView& bv = m_.bufferViews[view];
+    const std::string bvs = "bufferViews[" + std::to_string(view) + "]";
+    if (bv.buffer < 0 || bv.buffer >= static_cast<int>(m_.buffers.size()))
+      fail(field, what + ": " + bvs + ".buffer " + std::to_string(bv.buffer) + " does not exist, expected < " +
+                      std::to_string(m_.buffers.size()));
+    const tinygltf::Buffer& buf = m_.buffers[bv.buffer];
+    if (bv.byteOffset > buf.data.size() || bv.byteLength > buf.data.size() - bv.byteOffset)
+      fail(field, what + ": " + bvs + " covers bytes " + std::to_string(bv.byteOffset) + ".." +
+                      std::to_string(bv.byteOffset + bv.byteLength) + " of buffers[" + std::to_string(bv.buffer) +
+                      "], expected them within its " + std::to_string(buf.data.size()) + " bytes");
+    if (offset < 0) fail(field, what + ".byteOffset " + std::to_string(offset) + " is negative, expected >= 0");
+    if (static_cast<unsigned long long>(offset) + length > bv.byteLength)
+      fail(field, what + " reads " + std::to_string(static_cast<unsigned long long>(offset) + length) +
+                      " bytes (byteOffset " + std::to_string(offset) + ") from " + bvs +
+                      ", expected at most its byteLength " + std::to_string(bv.byteLength));
+    return buf.data.data() + bv.byteOffset + static_cast<size_t>(offset);
+  }
+
+  // A sparse accessor's substitutions (glTF 2.0 section 3.6.2.3): sparse.count
+  // element indices, strictly increasing and below the accessor's count, and as
+  // many replacement elements of `elem` bytes, tightly packed.
+  struct Sparse {
+    std::vector<uint32_t> indices;
+    const unsigned char* values = nullptr;
+  };
+  Sparse checked_sparse(int index, const std::string& field, size_t elem) const {
+    const tinygltf::Accessor& a = m_.accessors[index];
+    const std::string acc = "accessor " + std::to_string(index) + " sparse";
+    Sparse s;
+    if (a.sparse.count < 1 || static_cast<size_t>(a.sparse.count) > a.count)
+      fail(field, acc + ".count " + std::to_string(a.sparse.count) + ", expected 1.." + std::to_string(a.count) +
+                      " (at most the accessor's count)");
+    const size_t n = static_cast<size_t>(a.sparse.count);
+    const int ict = a.sparse.indices.componentType;
+    if (ict != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && ict != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+        ict != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
+      fail(field, acc + ".indices.componentType " + std::to_string(ict) +
+                      ", expected 5121, 5123 or 5125 (unsigned byte, short or int)");
+    const size_t isize = static_cast<size_t>(component_size(ict));
+    if (a.sparse.indices.byteOffset % static_cast<int>(isize) != 0)
+      fail(field, acc + ".indices.byteOffset " + std::to_string(a.sparse.indices.byteOffset) +
+                      " is not a multiple of the component size, expected alignment");
+    const unsigned char* ip =
+        checked_bytes(a.sparse.indices.bufferView, a.sparse.indices.byteOffset, n * isize, field, acc + ".indices");
+    s.values = checked_bytes(a.sparse.values.bufferView, a.sparse.values.byteOffset, n * elem, field, acc + ".values");
+    s.indices.resize(n);
+    for (size_t i = 0; i < n; ++i) {
+      uint32_t x;
+      if (isize == 1) {
+        x = ip[i];
+      } else if (isize == 2) {
+        uint16_t h;
+        std::memcpy(&h, ip + 2 * i, 2);
+        x = h;
+      } else {
+        std::memcpy(&x, ip + 4 * i, 4);
+      }
+      if (x >= a.count)
+        fail(field, acc + ".indices element " + std::to_string(i) + " is " + std::to_string(x) + ", expected < " +
+                        std::to_string(a.count) + " (the accessor's count)");
+      if (i > 0 && x <= s.indices[i - 1])
+        fail(field, acc + ".indices element " + std::to_string(i) + " is " + std::to_string(x) + ", expected > " +
+                        std::to_string(s.indices[i - 1]) + " (strictly increasing)");
+      s.indices[i] = x;
+    }
+    return s;
+  }
+
+  // Float vectors (FLOAT, or normalized unsigned byte/short when `allow_normalized`),
+  // with a sparse accessor's substitutions applied.
   template <int N>
   std::vector<Eigen::Matrix<double, N, 1>> read_floats(int index, const std::string& field, bool allow_normalized) const {
     std::set<int> types = {TINYGLTF_COMPONENT_TYPE_FLOAT};
@@ -346,9 +443,7 @@ class GltfReader {
     if (a.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT && !a.normalized)
       fail(field, "accessor " + std::to_string(index) + " has integer components that are not normalized, expected FLOAT or normalized");
     std::vector<Eigen::Matrix<double, N, 1>> out(v.count, Eigen::Matrix<double, N, 1>::Zero());
-    if (!v.base) return out;
-    for (size_t i = 0; i < v.count; ++i) {
-      const unsigned char* p = v.base + i * v.stride;
+    const auto element = [&](size_t i, const unsigned char* p) {
       for (int c = 0; c < N; ++c) {
         double x;
         if (a.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT) {
@@ -367,6 +462,13 @@ class GltfReader {
                           std::to_string(c) + " is " + (std::isnan(x) ? "NaN" : "infinite") + ", expected finite numbers");
         out[i][c] = x;
       }
+    };
+    if (v.base)
+      for (size_t i = 0; i < v.count; ++i) element(i, v.base + i * v.stride);
+    if (a.sparse.isSparse) {
+      const size_t elem = static_cast<size_t>(component_size(a.componentType) * N);
+      const Sparse sp = checked_sparse(index, field, elem);
+      for (size_t k = 0; k < sp.indices.size(); ++k) element(sp.indices[k], sp.values + k * elem);
     }
     return out;
   }
@@ -377,6 +479,8 @@ class GltfReader {
                            TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT},
                           "5121, 5123 or 5125 (unsigned byte, short or int)");
     const tinygltf::Accessor& a = m_.accessors[index];
+    if (a.sparse.isSparse)
+      fail(field, "accessor " + std::to_string(index) + " is sparse, expected a plain (non-sparse) accessor for indices");
     if (!v.base) fail(field, "accessor " + std::to_string(index) + " has no bufferView, expected index data");
     std::vector<uint32_t> out(v.count);
     for (size_t i = 0; i < v.count; ++i) {
@@ -455,6 +559,9 @@ class GltfReader {
       size_t count;
       if (it != blocks_.end()) {
         std::tie(base, count) = it->second;
+        if (const auto& [first, targets] = block_targets_.at(key); *targets != prim.targets)
+          fail(field + ".targets", label + "its morph targets differ from those of primitives[" + std::to_string(first) +
+                                       "], which shares its POSITION accessor, expected the same targets");
       } else {
         // The limit before reading, so a huge (zero-filled) accessor costs nothing.
         const size_t declared = accessor(pos, afield + "POSITION").count;
@@ -498,6 +605,8 @@ class GltfReader {
           for (const auto& t : uvs) uvs_.push_back(t.cast<float>());
         }
         blocks_.emplace(key, std::make_pair(base, count));
+        block_targets_.emplace(key, std::make_pair(p, &prim.targets));
+        add_targets(mesh, prim, base, count, world, field);
       }
       std::vector<uint32_t> idx;
       if (prim.indices >= 0) {
@@ -520,6 +629,46 @@ class GltfReader {
         if (mirrored) std::swap(t[1], t[2]);
         mesh_.triangles.push_back(t);
         mesh_.triangle_part.push_back(part);
+      }
+    }
+  }
+
+  // The POSITION morph targets of a new vertex block (vertices base..base+count-1),
+  // by name: the mesh's extras.targetNames[k] when given, else "target<k>". Targets
+  // of one name from several blocks are one target. Deltas are transformed like
+  // the positions, without the translation; only the moving vertices are kept.
+  void add_targets(const tinygltf::Mesh& mesh, const tinygltf::Primitive& prim, uint32_t base, size_t count,
+                   const Mat4& world, const std::string& field) {
+    const Eigen::Matrix3d linear = world.block<3, 3>(0, 0) * scale_;
+    for (size_t k = 0; k < prim.targets.size(); ++k) {
+      const std::string tfield = field + ".targets[" + std::to_string(k) + "]";
+      std::string name = "target" + std::to_string(k);
+      if (mesh.extras.IsObject() && mesh.extras.Has("targetNames")) {
+        const tinygltf::Value& names = mesh.extras.Get("targetNames");
+        if (names.IsArray() && k < names.ArrayLen() && names.Get(static_cast<int>(k)).IsString())
+          name = names.Get(static_cast<int>(k)).Get<std::string>();
+      }
+      auto found = target_of_name_.find(name);
+      if (found == target_of_name_.end()) {
+        found = target_of_name_.emplace(name, targets_.size()).first;
+        targets_.push_back(MorphTarget{name, {}, {}});
+      }
+      auto it = prim.targets[k].find("POSITION");
+      if (it == prim.targets[k].end()) continue;  // NORMAL / TANGENT deltas only: palpebra computes normals
+      const std::string afield = tfield + ".POSITION";
+      const size_t declared = accessor(it->second, afield).count;
+      if (declared != count)
+        fail(afield, "accessor " + std::to_string(it->second) + " has count " + std::to_string(declared) + ", expected " +
+                         std::to_string(count) + " (the POSITION count)");
+      const auto deltas = read_floats<3>(it->second, afield, false);
+      MorphTarget& t = targets_[found->second];
+      for (size_t i = 0; i < deltas.size(); ++i) {
+        if (deltas[i].isZero(0)) continue;
+        const Eigen::Vector3d d = linear * deltas[i];
+        if (!d.allFinite() || d.cwiseAbs().maxCoeff() > std::numeric_limits<float>::max())
+          fail(afield, "a transformed delta is out of float range, expected finite deltas");
+        t.vertices.push_back(base + static_cast<uint32_t>(i));
+        t.deltas.push_back(d.cast<float>());
       }
     }
   }
@@ -549,6 +698,10 @@ class GltfReader {
   std::set<int> on_path_;
   size_t visits_ = 0;
   std::map<std::tuple<int, int, int, int>, std::pair<uint32_t, size_t>> blocks_;
+  // The primitive that made each block, and its targets (the others must have the same).
+  std::map<std::tuple<int, int, int, int>, std::pair<size_t, const std::vector<std::map<std::string, int>>*>> block_targets_;
+  std::vector<MorphTarget> targets_;
+  std::map<std::string, size_t> target_of_name_;
   Mesh mesh_;
   std::vector<Vec3> normals_;
   std::vector<Vec2> uvs_;
@@ -559,6 +712,13 @@ class GltfReader {
 
 Result<Mesh> parse_gltf(std::string_view bytes, const std::string& name, const std::filesystem::path& base_dir,
                         const MeshLoadOptions& options) {
+  Result<MeshWithTargets> r = parse_gltf_with_targets(bytes, name, base_dir, options);
+  if (!r) return r.error();
+  return std::move(r->mesh);
+}
+
+Result<MeshWithTargets> parse_gltf_with_targets(std::string_view bytes, const std::string& name,
+                                                const std::filesystem::path& base_dir, const MeshLoadOptions& options) {
   if (bytes.size() > options.limits.max_file_bytes)
     return Error{name + ": " + over_limit("the file has " + std::to_string(bytes.size()) + " bytes", "file_bytes",
                                           options.limits.max_file_bytes)};
@@ -615,14 +775,20 @@ Result<Mesh> parse_gltf(std::string_view bytes, const std::string& name, const s
   return GltfReader(model, name, scale, options.limits).run();
 }
 
-Result<Mesh> load_gltf(const std::filesystem::path& path, const MeshLoadOptions& options) {
+Result<MeshWithTargets> load_gltf_with_targets(const std::filesystem::path& path, const MeshLoadOptions& options) {
   auto bytes = detail::read_file_bytes(path, options.limits.max_file_bytes);
   if (!bytes) return bytes.error();
   std::string ext = path.extension().string();
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   if (ext == ".glb" && (bytes->size() < 4 || bytes->compare(0, 4, "glTF") != 0))
     return Error{path.string() + ": not a GLB file (bad magic), expected the 4 bytes 'glTF' at the start"};
-  return parse_gltf(*bytes, path.string(), path.parent_path(), options);
+  return parse_gltf_with_targets(*bytes, path.string(), path.parent_path(), options);
+}
+
+Result<Mesh> load_gltf(const std::filesystem::path& path, const MeshLoadOptions& options) {
+  Result<MeshWithTargets> r = load_gltf_with_targets(path, options);
+  if (!r) return r.error();
+  return std::move(r->mesh);
 }
 
 }  // namespace palpebra::io
