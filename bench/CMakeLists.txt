@@ -11,8 +11,6 @@ if(PALPEBRA_BENCH_SOURCES)
   add_executable(palpebra_benchmarks ${PALPEBRA_BENCH_SOURCES})
   target_link_libraries(palpebra_benchmarks PRIVATE palpebra palpebra_io benchmark::benchmark benchmark::benchmark_main
                         Threads::Threads)
-  get_filename_component(PALPEBRA_BENCH_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" ABSOLUTE)
-  target_compile_definitions(palpebra_benchmarks PRIVATE PALPEBRA_SHARED_DIR="${PALPEBRA_BENCH_SHARED_DIR}")
   if(TARGET palpebra_render)
     target_link_libraries(palpebra_benchmarks PRIVATE palpebra_render)
   endif()

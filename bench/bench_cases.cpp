@@ -11,6 +11,7 @@
 #include "palpebra/head/auto_rig.hpp"
 #include "palpebra/head/builtin_head.hpp"
 #include "palpebra/io/mesh_file.hpp"
+#include "palpebra/io/scanned_head.hpp"
 
 namespace palpebra::bench {
 
@@ -120,29 +121,19 @@ Result<std::unique_ptr<BenchHead>> make_builtin_bench_head(float lid_edge_mm, st
   return h;
 }
 
-std::filesystem::path default_ict_dir() {
-#ifdef PALPEBRA_SHARED_DIR
-  const std::filesystem::path d = std::filesystem::path(PALPEBRA_SHARED_DIR) / "assets" / "ict-facekit";
-  if (std::filesystem::exists(d / "generic_neutral_mesh.obj")) return d;
-#endif
-  return {};
-}
-
 Result<std::unique_ptr<BenchHead>> make_ict_bench_head(const std::filesystem::path& dir) {
-  io::MeshLoadOptions cm;
-  cm.units = io::Units::cm;
+  Result<io::MeshWithTargets> kit = dir.empty() ? io::load_scanned_head() : io::load_ict_kit(dir);
+  if (!kit) return kit.error();
   auto h = std::make_unique<BenchHead>();
   h->name = "ict";
-  auto neutral = io::load_mesh(dir / "generic_neutral_mesh.obj", cm);
-  if (!neutral) return neutral.error();
-  h->head.mesh = std::move(*neutral);
+  h->head.mesh = kit->mesh;
   auto rig = auto_rig(h->head.mesh);
-  if (!rig) return Error{(dir / "generic_neutral_mesh.obj").string() + ": cannot rig: " + rig.error().message};
+  if (!rig) return Error{(dir.empty() ? std::string(io::kScannedHeadFile) : dir.string()) + ": cannot rig: " + rig.error().message};
   h->head.rig = std::move(*rig);
   if (auto ok = prepare(*h); !ok) return ok.error();
   std::vector<Mesh> targets;
   for (const char* name : kDenseShapeNames) {
-    auto t = io::load_mesh(dir / (std::string(name) + ".obj"), cm);
+    auto t = io::target_mesh(*kit, name);
     if (!t) return t.error();
     targets.push_back(std::move(*t));
   }

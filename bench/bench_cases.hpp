@@ -53,12 +53,11 @@ struct BenchHead {
 // synthesized from the palpebra method's own poses (eyeLook*/eyeBlink per eye,
 // full-mesh arrays).
 Result<std::unique_ptr<BenchHead>> make_builtin_bench_head(float lid_edge_mm, std::string name);
-// The ICT-FaceKit head from `dir` (generic_neutral_mesh.obj and the
-// eyeLook*/eyeBlink_{L,R}.obj shapes, centimetres), auto-rigged; its dense
+// The ICT-FaceKit head: the shipped scanned head (palpebra/io/scanned_head.hpp)
+// when `dir` is empty, else the kit's OBJs in `dir` (generic_neutral_mesh.obj and
+// the eyeLook*/eyeBlink_{L,R}.obj shapes, centimetres), auto-rigged; its dense
 // deltas are the real ICT shapes minus the neutral.
-Result<std::unique_ptr<BenchHead>> make_ict_bench_head(const std::filesystem::path& dir);
-// The ICT folder under PALPEBRA_SHARED_DIR when it exists there, else empty.
-std::filesystem::path default_ict_dir();
+Result<std::unique_ptr<BenchHead>> make_ict_bench_head(const std::filesystem::path& dir = {});
 
 // One frame of each case (the frame's drive from frame_state).
 void lids_frame(BenchHead& h, size_t method_index, long long frame);  // pose + normals of the changed region

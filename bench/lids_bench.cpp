@@ -1,6 +1,6 @@
 // Eyelid deformation per frame against the baselines (dense blendshapes, naive
-// Waters, memcpy of the touched bytes), on the built-in head and on ICT when
-// ../shared has it, plus the crowd. The bodies are bench_cases.cpp's, the same
+// Waters, memcpy of the touched bytes), on the built-in head and on the shipped
+// ICT head (assets/heads/ict-facekit.glb), plus the crowd. The bodies are bench_cases.cpp's, the same
 // ones `palpebra bench` times; compare the cases of one run as ratios.
 #include <benchmark/benchmark.h>
 
@@ -23,8 +23,8 @@ BenchHead* head(int which) {
     if (which == 0) {
       auto h = make_builtin_bench_head(BuiltinHeadOptions{}.lid_edge_mm, "builtin");
       if (h) heads[0] = std::move(*h);
-    } else if (const auto dir = default_ict_dir(); !dir.empty()) {
-      auto h = make_ict_bench_head(dir);
+    } else {
+      auto h = make_ict_bench_head();
       if (h) heads[1] = std::move(*h);
     }
   }
@@ -33,7 +33,7 @@ BenchHead* head(int which) {
 
 bool need(benchmark::State& state, BenchHead*& h) {
   h = head(int(state.range(0)));
-  if (!h) state.SkipWithError(state.range(0) ? "no ICT head (../shared/assets/ict-facekit)" : "no built-in head");
+  if (!h) state.SkipWithError(state.range(0) ? "no ICT head (the shipped ict-facekit.glb was not found)" : "no built-in head");
   return h != nullptr;
 }
 

@@ -1,4 +1,5 @@
-// libFuzzer target: glTF 2.0, JSON and GLB (palpebra/io/gltf.hpp parse_gltf).
+// libFuzzer target: glTF 2.0, JSON and GLB, with morph targets and sparse
+// accessors (palpebra/io/gltf.hpp parse_gltf_with_targets).
 // External buffer uris resolve in a per-process folder holding buffer.bin, the
 // 104-byte buffer of the seeds' triangle (positions, normals, uvs, uint16
 // indices), so the external-file path is reached too.
@@ -43,8 +44,16 @@ PALPEBRA_FUZZ_TARGET(gltf) {
   const std::string_view bytes(reinterpret_cast<const char*>(data), size);
   io::MeshLoadOptions o;
   o.limits = fuzz::limits();
-  Result<Mesh> r = io::parse_gltf(bytes, "fuzz.gltf", buffer_dir(), o);
+  Result<io::MeshWithTargets> r = io::parse_gltf_with_targets(bytes, "fuzz.gltf", buffer_dir(), o);
   if (fuzz::failed_properly(r, "fuzz.gltf")) return false;
-  fuzz::check_mesh(*r);
+  fuzz::check_mesh(r->mesh);
+  // Morph targets: strictly increasing vertices in range, one finite delta each.
+  for (const io::MorphTarget& t : r->targets) {
+    if (t.vertices.size() != t.deltas.size()) std::abort();
+    for (size_t i = 0; i < t.vertices.size(); ++i)
+      if (t.vertices[i] >= r->mesh.positions.size() || (i > 0 && t.vertices[i] <= t.vertices[i - 1]) ||
+          !t.deltas[i].allFinite())
+        std::abort();
+  }
   return true;
 }

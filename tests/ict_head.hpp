@@ -1,6 +1,7 @@
-// The ICT-FaceKit neutral head (../shared, MIT licence), loaded in cm and
-// auto-rigged once per test process, for the tests that check palpebra on a
-// scanned head. They skip, saying why, when ../shared is absent:
+// The ICT-FaceKit neutral head (MIT licence), as shipped in
+// assets/heads/ict-facekit.glb (the default head), auto-rigged once per test
+// process, for the tests that check palpebra on a scanned head. They skip,
+// saying why, only when the shipped file is missing:
 //   if (!std::filesystem::exists(kIctHead)) GTEST_SKIP() << ...;
 #pragma once
 
@@ -13,15 +14,12 @@
 
 namespace palpebra::test {
 
-inline const std::filesystem::path kIctHead =
-    std::filesystem::path(PALPEBRA_SHARED_DIR) / "assets/ict-facekit/generic_neutral_mesh.obj";
+inline const std::filesystem::path kIctHead = std::filesystem::path(PALPEBRA_SOURCE_DIR) / "assets/heads/ict-facekit.glb";
 
 // The rigged head, or null when it cannot be loaded or rigged.
 inline const Head* rigged_ict_head() {
   static const std::unique_ptr<Head> head = []() -> std::unique_ptr<Head> {
-    io::MeshLoadOptions o;
-    o.units = io::Units::cm;
-    auto mesh = io::load_mesh(kIctHead, o);
+    auto mesh = io::load_mesh(kIctHead);
     if (!mesh) return nullptr;
     auto h = std::make_unique<Head>();
     h->mesh = std::move(*mesh);

@@ -8,14 +8,9 @@ list(APPEND PALPEBRA_CLI_SOURCES ${PROJECT_SOURCE_DIR}/bench/bench_cases.cpp)
 add_executable(palpebra_cli ${PALPEBRA_CLI_SOURCES})
 set_target_properties(palpebra_cli PROPERTIES OUTPUT_NAME palpebra RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 target_include_directories(palpebra_cli PRIVATE ${PROJECT_SOURCE_DIR}/bench)
-get_filename_component(PALPEBRA_CLI_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" ABSOLUTE)
-target_compile_definitions(palpebra_cli PRIVATE PALPEBRA_SHARED_DIR="${PALPEBRA_CLI_SHARED_DIR}")
 target_link_libraries(palpebra_cli PRIVATE palpebra palpebra_io palpebra_render CLI11::CLI11 nlohmann_json::nlohmann_json
                       Threads::Threads TBB::tbb)
 palpebra_warnings(palpebra_cli)
-# `evaluate` looks for the ICT-FaceKit beside the source tree when ../shared is not beside the working folder.
-get_filename_component(PALPEBRA_DEFAULT_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" ABSOLUTE)
-target_compile_definitions(palpebra_cli PRIVATE PALPEBRA_DEFAULT_SHARED_DIR="${PALPEBRA_DEFAULT_SHARED_DIR}")
 install(TARGETS palpebra_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # The shipped scanned head (the default head) and its licence: share/palpebra/heads,
 # found beside the executable (palpebra/io/data_dir.hpp).

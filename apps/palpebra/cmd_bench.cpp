@@ -1,7 +1,7 @@
 // `palpebra bench`: how cheap the eyelid engine is, against the baselines, in one run.
 //
-// Per-frame cases on each head (the built-in head; the ICT head when ../shared
-// has it; with --scaling the built-in head at coarser resolutions too): the
+// Per-frame cases on each head (the built-in head; the ICT head, shipped as
+// assets/heads/ict-facekit.glb; with --scaling the built-in head at coarser resolutions too): the
 // three eyelid methods, and the baselines dense-blendshapes, naive-waters and
 // memcpy-touched (bench/bench_cases.hpp). Then the behaviour engine, a headless
 // 1280x720 render, a crowd of built-in heads on 2 threads, and the auto-rig on
@@ -34,7 +34,7 @@ namespace {
 struct BenchOptions {
   std::string json;
   bool quick = false;
-  std::string ict = "auto";  // "auto" (../shared when present), "none", or a folder
+  std::string ict = "auto";  // "auto" (the shipped scanned head), "none", or a folder of the kit's OBJs
   bool scaling = false;
   int crowd_heads = 0;  // 0: 64, or 16 with --quick
   int threads = 2;
@@ -105,9 +105,8 @@ int run_bench(const BenchOptions& o) {
       return 1;
     }
   }
-  std::filesystem::path ict_dir;
-  if (o.ict == "auto") ict_dir = bench::default_ict_dir();
-  else if (o.ict != "none") ict_dir = o.ict;
+  // --ict auto: the shipped scanned head; a folder: the kit's OBJs there.
+  const std::filesystem::path ict_dir = o.ict == "auto" || o.ict == "none" ? std::filesystem::path() : o.ict;
   if (!ict_dir.empty() && !std::filesystem::exists(ict_dir / "generic_neutral_mesh.obj")) {
     std::fprintf(stderr, "palpebra bench: --ict %s: expected an ICT-FaceKit folder with generic_neutral_mesh.obj\n",
                  ict_dir.string().c_str());
@@ -129,10 +128,9 @@ int run_bench(const BenchOptions& o) {
     }
     heads.push_back(std::move(*h));
   }
-  if (o.ict == "auto" && ict_dir.empty()) notes.push_back("ICT head skipped: ../shared/assets/ict-facekit is absent");
   double auto_rig_ms = -1;
-  if (!ict_dir.empty()) {
-    log("preparing ict from " + ict_dir.string());
+  if (o.ict != "none") {
+    log("preparing ict from " + (ict_dir.empty() ? std::string("the shipped ict-facekit.glb") : ict_dir.string()));
     auto h = bench::make_ict_bench_head(ict_dir);
     if (!h) {
       std::fprintf(stderr, "palpebra bench: ICT head: %s\n", h.error().message.c_str());
@@ -415,7 +413,7 @@ void add_bench_command(CLI::App& app, Runner& run) {
                "engine, rendering and the auto-rig; report medians and ratios");
   sub->add_option("--json", o->json, "also write the results as JSON to this file");
   sub->add_flag("--quick", o->quick, "short rounds (a smoke test; ratios are noisier)");
-  sub->add_option("--ict", o->ict, "ICT-FaceKit folder, 'auto' (../shared when present) or 'none'")
+  sub->add_option("--ict", o->ict, "ICT head: 'auto' (the shipped scanned head), 'none', or a folder of the kit's OBJs")
       ->capture_default_str();
   sub->add_flag("--scaling", o->scaling, "also time the built-in head at 1 mm and 2 mm lid edges (cost vs vertices)");
   sub->add_option("--crowd-heads", o->crowd_heads, "heads in the crowd (default 64; 16 with --quick)")

@@ -1,4 +1,4 @@
-// `palpebra demo`: the main job. Ten seconds of the built-in head (or --head) in
+// `palpebra demo`: the main job. Ten seconds of the scanned head (or --head) in
 // listening mode: a scripted look around, a pursuit and a near target, idle gaze
 // and blinks, written as demo.glb, demo.mp4 and demo.csv.
 #include <cstdio>

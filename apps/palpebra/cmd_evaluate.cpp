@@ -13,6 +13,8 @@
 #include "evaluation_report.hpp"
 #include "evaluation_sections.hpp"
 #include "gnuplot.hpp"
+#include "palpebra/io/data_dir.hpp"
+#include "palpebra/io/scanned_head.hpp"
 #include "palpebra/render/compose_grid.hpp"
 #include "palpebra/render/progress_bar.hpp"
 #include "render_options.hpp"
@@ -25,22 +27,12 @@ using nlohmann::json;
 
 struct EvaluateOptions {
   std::string out = "evaluation";
-  std::string ict;  // empty: ../shared/assets/ict-facekit, then the one beside the source tree
+  std::string ict;  // empty: the shipped scanned head's morph targets; else a folder of the kit's OBJs
 };
 
 int fail(const std::string& m) {
   std::fprintf(stderr, "palpebra evaluate: error: %s\n", m.c_str());
   return 1;
-}
-
-fs::path default_ict() {
-  const fs::path here = fs::path("..") / "shared" / "assets" / "ict-facekit";
-  if (fs::exists(here / "generic_neutral_mesh.obj")) return here;
-#ifdef PALPEBRA_DEFAULT_SHARED_DIR
-  return fs::path(PALPEBRA_DEFAULT_SHARED_DIR) / "assets" / "ict-facekit";
-#else
-  return here;
-#endif
 }
 
 Result<void> write_text(const fs::path& p, const std::string& text) {
@@ -56,9 +48,17 @@ int run_evaluate(const EvaluateOptions& o) {
   Result<std::string> terminal = gnuplot_png_terminal();
   if (!terminal) return fail(terminal.error().message);
   const fs::path out = o.out;
-  const fs::path ict = o.ict.empty() ? default_ict() : fs::path(o.ict);
-  if (!o.ict.empty() && !fs::exists(ict / "generic_neutral_mesh.obj"))
+  if (!o.ict.empty() && !fs::exists(fs::path(o.ict) / "generic_neutral_mesh.obj"))
     return fail("--ict " + o.ict + ": no generic_neutral_mesh.obj there (expected the ICT-FaceKit folder)");
+  // The scan: the shipped scanned head with its eye shapes, or the kit's OBJs.
+  std::string scan_source = o.ict;
+  if (o.ict.empty()) {
+    Result<fs::path> file = io::find_shipped_head(std::string(io::kScannedHeadFile));
+    if (!file) return fail("scan: " + file.error().message);
+    scan_source = file->string();
+  }
+  Result<io::MeshWithTargets> kit = o.ict.empty() ? io::load_scanned_head() : io::load_ict_kit(o.ict);
+  if (!kit) return fail("scan: " + kit.error().message);
   std::error_code ec;
   fs::create_directories(out, ec);
   if (ec || !fs::is_directory(out)) return fail(out.string() + ": cannot create the output folder");
@@ -119,10 +119,8 @@ int run_evaluate(const EvaluateOptions& o) {
     tick("expressions");
   }
 
-  Result<json> scan = scan_section(ict, tick);
+  Result<json> scan = scan_section(*kit, scan_source, tick);
   if (!scan) return fail("scan: " + scan.error().message);
-  if (!(*scan)["present"].get<bool>())
-    for (size_t i = 1; i < scan_section_steps(); ++i) tick("scan skipped");
   report["scan"] = std::move(*scan);
 
   PhysiologyData physiology;
@@ -162,7 +160,7 @@ void add_evaluate_command(CLI::App& app, Runner& run) {
   CLI::App* sub = app.add_subcommand(
       "evaluate", "Run the thesis's evaluation and the ones it could not run; write a report with tables and figures");
   sub->add_option("--out", o->out, "output folder (report.md, report.json, accuracy.md, PNG figures)")->capture_default_str();
-  sub->add_option("--ict", o->ict, "ICT-FaceKit folder (default ../shared/assets/ict-facekit; the section is skipped when absent)");
+  sub->add_option("--ict", o->ict, "ICT-FaceKit folder of the kit's OBJs (default: the shipped scanned head, assets/heads/ict-facekit.glb, and its eye shapes)");
   sub->callback([o, &run] { run = [o] { return run_evaluate(*o); }; });
 }
 

@@ -177,7 +177,7 @@ int run_rig(const RigOptions& o) {
 void add_rig_command(CLI::App& app, Runner& run) {
   auto o = std::make_shared<RigOptions>();
   CLI::App* sub = app.add_subcommand("rig", "Rig a head mesh automatically: eyeballs, lid margins, attached parts");
-  sub->add_option("head", o->head.head, "head mesh (.obj, .gltf, .glb) or 'default'")->required();
+  sub->add_option("head", o->head.head, "head mesh (.obj, .gltf, .glb), 'default' (the scanned head) or 'builtin'")->required();
   sub->add_option("--units", o->head.units, "units of the head file: mm, cm or m")->check(CLI::IsMember({"mm", "cm", "m"}));
   sub->add_option("--out", o->out, "write the rig as JSON (e.g. head.rig.json)");
   sub->add_flag("--report", o->report, "also write a text summary with a confidence for each part, and a picture of the rig");

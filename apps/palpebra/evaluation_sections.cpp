@@ -10,6 +10,7 @@
 #include "palpebra/head/auto_rig.hpp"
 #include "palpebra/head/builtin_head.hpp"
 #include "palpebra/io/mesh_file.hpp"
+#include "palpebra/io/scanned_head.hpp"
 
 namespace palpebra::cli {
 
@@ -196,25 +197,15 @@ json fit_json(const ScanFit& f, ScanShape::Kind kind, const std::vector<uint32_t
 
 size_t scan_section_steps() { return 1 + std::size(kShapes) * 3; }
 
-Result<json> scan_section(const std::filesystem::path& folder, const Tick& tick) {
+Result<json> scan_section(const io::MeshWithTargets& kit, const std::string& source, const Tick& tick) {
   json sec;
-  sec["path"] = folder.string();
-  const std::filesystem::path neutral_path = folder / "generic_neutral_mesh.obj";
-  if (!std::filesystem::exists(neutral_path)) {
-    sec["present"] = false;
-    sec["skipped_because"] = "the ICT-FaceKit head was not found at " + neutral_path.string();
-    return sec;
-  }
+  sec["path"] = source;
   sec["present"] = true;
-  io::MeshLoadOptions lo;
-  lo.units = io::Units::cm;
-  Result<Mesh> neutral = io::load_mesh(neutral_path, lo);
-  if (!neutral) return neutral.error();
   Head head;
-  head.mesh = std::move(*neutral);
+  head.mesh = kit.mesh;
   RigReport report;
   Result<HeadRig> rig = auto_rig(head.mesh, &report);
-  if (!rig) return Error{neutral_path.string() + ": cannot rig this head: " + rig.error().message};
+  if (!rig) return Error{source + ": cannot rig this head: " + rig.error().message};
   head.rig = std::move(*rig);
   if (head.mesh.normals.size() != head.mesh.positions.size()) compute_normals(head.mesh);
   sec["rig"] = "palpebra::auto_rig";
@@ -253,12 +244,8 @@ Result<json> scan_section(const std::filesystem::path& folder, const Tick& tick)
   for (const EyeRig& e : head.rig.eyes)
     eyeball_vertices.insert(eyeball_vertices.end(), e.eyeball.vertices.begin(), e.eyeball.vertices.end());
   for (const ScanShape& sh : kShapes) {
-    const std::filesystem::path p = folder / (std::string(sh.name) + ".obj");
-    Result<Mesh> scan = io::load_mesh(p, lo);
-    if (!scan) return scan.error();
-    if (scan->positions.size() != head.mesh.positions.size())
-      return Error{p.string() + ": " + std::to_string(scan->positions.size()) + " vertices; expected the neutral's " +
-                   std::to_string(head.mesh.positions.size()) + " (same topology)"};
+    Result<Mesh> scan = io::target_mesh(kit, sh.name);
+    if (!scan) return Error{source + ": " + scan.error().message};
     const std::vector<uint32_t> region = moved_vertices(head.mesh, *scan, kRegionThresholdMm, eyeball_vertices);
     json js;
     js["shape"] = sh.name;

@@ -18,6 +18,7 @@
 #include "palpebra/evaluation/lid_sweep.hpp"
 #include "palpebra/evaluation/penetration_grid.hpp"
 #include "palpebra/evaluation/saccade_measurement.hpp"
+#include "palpebra/io/gltf.hpp"
 #include "palpebra/lids/eyelid_engine.hpp"
 
 namespace palpebra::cli {
@@ -39,10 +40,11 @@ using Tick = std::function<void(const std::string&)>;
 // 1. Table 4.2 on the built-in head.
 nlohmann::json table_4_2_section(const BuiltinSetup& s);
 
-// 3. The ICT-FaceKit comparison. `folder` holds the kit's OBJ files; when it or
-// its neutral mesh is absent the section says so (present: false).
+// 3. The ICT-FaceKit comparison on `kit`: the neutral head and its eye shapes
+// (the shipped scanned head's morph targets, or the kit's OBJs), read from
+// `source` (a path, for the report).
 size_t scan_section_steps();
-Result<nlohmann::json> scan_section(const std::filesystem::path& folder, const Tick& tick);
+Result<nlohmann::json> scan_section(const io::MeshWithTargets& kit, const std::string& source, const Tick& tick);
 
 // 4. Physiology: the series for its plots.
 struct PhysiologyData {

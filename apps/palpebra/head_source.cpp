@@ -3,9 +3,9 @@
 namespace palpebra::cli {
 
 void add_head_options(CLI::App& sub, HeadOptions& o) {
-  sub.add_option("--head", o.head, "head: 'default' (built-in) or a mesh file (.obj, .gltf, .glb)")
+  sub.add_option("--head", o.head, "head: 'default' (the scanned ICT-FaceKit head), 'builtin' (the procedural head) or a mesh file (.obj, .gltf, .glb)")
       ->capture_default_str();
-  sub.add_option("--units", o.units, "units of the head file: mm, cm or m (default: mm for OBJ, metres for glTF)")
+  sub.add_option("--units", o.units, "units of a head file: mm, cm or m (default: mm for OBJ, metres for glTF)")
       ->check(CLI::IsMember({"mm", "cm", "m"}));
   sub.add_option("--rig", o.rig, "rig file written by `palpebra rig` (default: rig the head on the fly)");
 }

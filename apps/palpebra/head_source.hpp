@@ -1,5 +1,5 @@
-// Where a command's head comes from: `--head default` (the built-in head) or a
-// file, with `--units` and `--rig` (the loading itself: palpebra/io/head_source.hpp,
+// Where a command's head comes from: `--head default` (the shipped scanned head),
+// `--head builtin` (the procedural head) or a file, with `--units` and `--rig` (the loading itself: palpebra/io/head_source.hpp,
 // shared with the viewer).
 #pragma once
 
@@ -12,7 +12,7 @@
 
 namespace palpebra::cli {
 
-// head ("default" or a mesh file), units ("", "mm", "cm", "m"), rig (a rig file
+// head ("default", "builtin" or a mesh file), units ("", "mm", "cm", "m"), rig (a rig file
 // from `palpebra rig`; empty: rig on the fly). A type of its own, so that the
 // calls below are not ambiguous with io::load_head.
 struct HeadOptions : io::HeadSource {};

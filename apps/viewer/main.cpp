@@ -1,6 +1,6 @@
 // palpebra-viewer: interactive view of a head whose eyes follow the mouse.
 //
-//   palpebra-viewer [--head builtin|FILE] [--units mm|cm|m] [--rig FILE] [--method M] [--split 1|2|4]
+//   palpebra-viewer [--head default|builtin|FILE] [--units mm|cm|m] [--rig FILE] [--method M] [--split 1|2|4]
 //                   [--size WxH] [--frames N --screenshot FILE]
 //
 // Mouse: left-drag orbits, right-drag pans, wheel zooms; the eyes look at the
@@ -61,7 +61,7 @@ struct OrbitState {
 
 struct App {
   Head head;
-  std::string head_spec = "builtin", units;
+  std::string head_spec = "default", units;
   // --rig FILE (from `palpebra rig --out`) for the --head it was given with;
   // another head loaded from the panel is rigged on the fly.
   std::string rig, rig_head;
@@ -136,7 +136,7 @@ Result<void> build_panels(App& app) {
 }
 
 Result<void> load_head(App& app, const std::string& spec, float aspect) {
-  io::HeadSource source{spec.empty() ? std::string("builtin") : spec, app.units, ""};
+  io::HeadSource source{spec.empty() ? std::string("default") : spec, app.units, ""};
   if (!app.rig.empty() && spec == app.rig_head) source.rig = app.rig;
   auto head = io::load_head(source);
   if (!head) return head.error();
@@ -183,7 +183,8 @@ int main(int argc, char** argv) {
   App app;
   std::string method_name = "palpebra", size = "1280x720", screenshot;
   int frames = 0;
-  cli.add_option("--head", app.head_spec, "builtin, or a head mesh file (OBJ/glTF)");
+  cli.add_option("--head", app.head_spec, "default (the scanned ICT-FaceKit head), builtin (the procedural head), or a head mesh file (OBJ/glTF)")
+      ->capture_default_str();
   cli.add_option("--units", app.units, "units of the head file: mm, cm or m")->check(CLI::IsMember({"mm", "cm", "m"}));
   cli.add_option("--rig", app.rig, "rig file written by `palpebra rig` for --head (default: rig the head on the fly)");
   cli.add_option("--method", method_name, "lid method: " + lid_method_list());

@@ -42,6 +42,18 @@ Result<std::string> encode_ict_asset(const MeshWithTargets& kit) {
   return encode_gltf(kit.mesh, GltfContainer::binary, o);
 }
 
+Result<Mesh> target_mesh(const MeshWithTargets& head, std::string_view name) {
+  for (const MorphTarget& t : head.targets) {
+    if (t.name != name) continue;
+    Mesh m = head.mesh;
+    for (size_t i = 0; i < t.vertices.size(); ++i) m.positions[t.vertices[i]] += t.deltas[i];
+    compute_normals(m);
+    return m;
+  }
+  return Error{"no morph target '" + std::string(name) + "', expected one of the head's " +
+               std::to_string(head.targets.size()) + " targets"};
+}
+
 Result<MeshWithTargets> load_scanned_head() {
   Result<std::filesystem::path> file = find_shipped_head(std::string(kScannedHeadFile));
   if (!file) return file.error();

@@ -32,9 +32,8 @@ TEST(BenchCommand, QuickJsonHasTheStableKeysForEveryCase) {
     EXPECT_GT(c["ns_per_frame"].get<double>(), 0) << c["name"] << ": every case did some work";
     names.insert(c["name"].get<std::string>());
   }
-  std::vector<std::string> heads = {"builtin"};
-  if (std::filesystem::exists(std::filesystem::path(PALPEBRA_SHARED_DIR) / "assets/ict-facekit/generic_neutral_mesh.obj"))
-    heads.push_back("ict");
+  // The ICT head is the shipped scanned head: every clone has it.
+  const std::vector<std::string> heads = {"builtin", "ict"};
   for (const std::string& h : heads)
     for (const char* c : {"waters-linear", "eye-muscle", "palpebra", "dense-blendshapes", "naive-waters", "memcpy-touched"})
       EXPECT_TRUE(names.count(h + "/" + c)) << "missing case " << h << "/" << c;

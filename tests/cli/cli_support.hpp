@@ -27,9 +27,9 @@ inline std::filesystem::path cli_scratch(const std::string& name) {
   return d / name;
 }
 
-// The ICT-FaceKit head in ../shared (tests that use it skip when it is absent).
-inline const std::filesystem::path kIctHeadFile =
-    std::filesystem::path(PALPEBRA_SHARED_DIR) / "assets/ict-facekit/generic_neutral_mesh.obj";
+// The shipped scanned head (ICT-FaceKit, assets/heads/ict-facekit.glb, metres:
+// no --units), the head `--head default` loads, named by its file.
+inline const std::filesystem::path kIctHeadFile = std::filesystem::path(PALPEBRA_SOURCE_DIR) / "assets/heads/ict-facekit.glb";
 
 // A path quoted for the shell command line run_cli builds.
 inline std::string shell_quoted(const std::filesystem::path& p) { return "'" + p.string() + "'"; }

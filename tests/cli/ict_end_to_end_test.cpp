@@ -1,9 +1,9 @@
-// Issue #7, "proof on a real head": the ICT-FaceKit scan (--units cm) works end
+// Issue #7, "proof on a real head": the ICT-FaceKit scan (the shipped .glb) works end
 // to end from the command line with no hand edits: `pose` with each of the four
 // lid methods, `render`, `animate` and `demo --head`, each exit 0 with sane
 // output. The head is rigged once (`palpebra rig --out`) and passed with --rig,
 // which keeps the whole test short (rigging on the fly is checked against the
-// saved rig in rig_command_test.cpp). Skips when ../shared is absent.
+// saved rig in rig_command_test.cpp). Skips only when the shipped file is missing.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -25,13 +25,13 @@ const fs::path& kIct = palpebra::test::kIctHeadFile;
 const std::string kSpec = std::string(PALPEBRA_TEST_DATA_DIR) + "/behaviour/short.toml";  // 2 s at 30 fps
 
 
-// "--head ICT --units cm --rig R", the rig written once per process.
+// "--head ICT --rig R", the rig written once per process.
 const std::string& ict_args() {
   static const std::string args = [] {
     const fs::path rig = cli_scratch("ict_e2e.rig.json");
-    const auto r = run_cli("rig " + shell_quoted(kIct) + " --units cm --out " + shell_quoted(rig));
+    const auto r = run_cli("rig " + shell_quoted(kIct) + " --out " + shell_quoted(rig));
     EXPECT_EQ(r.exit_code, 0) << r.err;
-    return r.exit_code == 0 ? "--head " + shell_quoted(kIct) + " --units cm --rig " + shell_quoted(rig) : std::string();
+    return r.exit_code == 0 ? "--head " + shell_quoted(kIct) + " --rig " + shell_quoted(rig) : std::string();
   }();
   return args;
 }
@@ -45,7 +45,7 @@ size_t lines_of(const fs::path& p) {
 }  // namespace
 
 #define SKIP_WITHOUT_ICT()                                                                                          \
-  if (!fs::exists(kIct)) GTEST_SKIP() << "ICT-FaceKit head not found at " << kIct << " (../shared absent)";          \
+  if (!fs::exists(kIct)) GTEST_SKIP() << "ICT-FaceKit head not found at " << kIct << " (the shipped head is missing)"; \
   ASSERT_FALSE(ict_args().empty()) << "palpebra rig failed on ICT"
 
 // Each method poses the scan: the lids open at rest-like gaze, close at a full

@@ -1,5 +1,5 @@
 // `palpebra rig HEAD` (issue #7): on the built-in head (exported as a user's OBJ)
-// and on the ICT-FaceKit scan (--units cm) it exits 0; the rig it writes loads
+// and on the ICT-FaceKit scan (the shipped .glb) it exits 0; the rig it writes loads
 // back (`--rig` gives the same pose JSON as rigging on the fly); `--report`
 // writes a picture of the rig (a PNG of the stated size with the margins drawn)
 // and the text summary with a confidence for each part, and both show the lid
@@ -135,20 +135,20 @@ TEST(RigCommand, BuiltinHeadExportedAsObjRigsReportsAndLoadsBack) {
   expect_saved_rig_poses_like_on_the_fly("--head " + shell_quoted(head), rig);
 }
 
-TEST(RigCommand, IctHeadInCentimetresRigsReportsAndLoadsBack) {
-  if (!fs::exists(kIct)) GTEST_SKIP() << "ICT-FaceKit head not found at " << kIct << " (../shared absent)";
-  const fs::path rig = rig_and_check_report("ict", shell_quoted(kIct) + " --units cm");
+TEST(RigCommand, IctHeadRigsReportsAndLoadsBack) {
+  if (!fs::exists(kIct)) GTEST_SKIP() << "ICT-FaceKit head not found at " << kIct << " (the shipped head is missing)";
+  const fs::path rig = rig_and_check_report("ict", shell_quoted(kIct));
   ASSERT_FALSE(rig.empty());
-  expect_saved_rig_poses_like_on_the_fly("--head " + shell_quoted(kIct) + " --units cm", rig);
+  expect_saved_rig_poses_like_on_the_fly("--head " + shell_quoted(kIct), rig);
 }
 
 // A rig for another mesh is refused with an error naming the field, non-zero exit.
 TEST(RigCommand, RigForAnotherMeshIsAClearError) {
-  if (!fs::exists(kIct)) GTEST_SKIP() << "ICT-FaceKit head not found at " << kIct << " (../shared absent)";
+  if (!fs::exists(kIct)) GTEST_SKIP() << "ICT-FaceKit head not found at " << kIct << " (the shipped head is missing)";
   const fs::path rig = cli_scratch("builtin_for_mismatch.rig.json");
-  const auto w = run_cli("rig default --out " + shell_quoted(rig));
+  const auto w = run_cli("rig builtin --out " + shell_quoted(rig));
   ASSERT_EQ(w.exit_code, 0) << w.err;
-  const auto r = run_cli("pose --head " + shell_quoted(kIct) + " --units cm --rig " + shell_quoted(rig) + " --json");
+  const auto r = run_cli("pose --head " + shell_quoted(kIct) + " --rig " + shell_quoted(rig) + " --json");
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.err.find("mesh.vertices: the rig was made for a mesh of"), std::string::npos) << r.err;
   EXPECT_TRUE(r.out.empty()) << r.out;

@@ -92,7 +92,7 @@ TEST(BrowLine, BuiltinBrowLiesOnTheGeneratorsBrowRidge) {
 // 22.4 mm at 50-60 (Yaremchuk & Baker, Plast Reconstr Surg 2009;124:1296);
 // its ridge lies a few mm below that edge: 10-26 mm above the eye centre.
 TEST(BrowLine, IctBrowIsFoundAtAMeasuredHeight) {
-  if (!std::filesystem::exists(kIctHead)) GTEST_SKIP() << "ICT-FaceKit head not found at " << kIctHead << " (../shared absent)";
+  if (!std::filesystem::exists(kIctHead)) GTEST_SKIP() << "ICT-FaceKit head not found at " << kIctHead << " (the shipped head is missing)";
   const Head* h = rigged_ict_head();
   ASSERT_NE(h, nullptr);
   auto fm = place_face_muscles(*h);

@@ -27,7 +27,7 @@ const Head* ict_head() { return test::rigged_ict_head(); }
 class IctExpressions : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (!std::filesystem::exists(kIct)) GTEST_SKIP() << "ICT-FaceKit head not found at " << kIct << " (../shared absent)";
+    if (!std::filesystem::exists(kIct)) GTEST_SKIP() << "ICT-FaceKit head not found at " << kIct << " (the shipped head is missing)";
     h = ict_head();
     ASSERT_NE(h, nullptr);
     auto made = EyelidEngine::create(*h, LidMethod::palpebra);

@@ -80,7 +80,7 @@ TEST(AutoRigConfidence, AssumedLineOfSightAndMismatchedEyesScoreLower) {
 // closed-skin fallback) its lid opening scores lower than with them.
 TEST(AutoRigConfidence, IctCorrectEyeRanksAboveGuessedOnes) {
   if (!std::filesystem::exists(test::kIctHead))
-    GTEST_SKIP() << "ICT-FaceKit head not found at " << test::kIctHead << " (../shared absent)";
+    GTEST_SKIP() << "ICT-FaceKit head not found at " << test::kIctHead << " (the shipped head is missing)";
   const Head* ict = test::rigged_ict_head();
   ASSERT_NE(ict, nullptr);
   RigReport good, bare, unnamed;

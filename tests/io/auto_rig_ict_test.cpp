@@ -1,4 +1,4 @@
-// The auto-rig on a real scanned head (ICT-FaceKit, centimetres): both eyes (the
+// The auto-rig on a real scanned head (ICT-FaceKit, the shipped .glb): both eyes (the
 // sclera and iris shells together), both lid openings, and the eyelash strips.
 #include <gtest/gtest.h>
 
@@ -13,20 +13,18 @@
 using namespace palpebra;
 
 namespace {
-const std::filesystem::path kIct = std::filesystem::path(PALPEBRA_SHARED_DIR) / "assets/ict-facekit/generic_neutral_mesh.obj";
+const std::filesystem::path kIct = std::filesystem::path(PALPEBRA_SOURCE_DIR) / "assets/heads/ict-facekit.glb";
 
 const Mesh* ict_mesh() {
   static Result<Mesh> mesh = [] {
-    io::MeshLoadOptions o;
-    o.units = io::Units::cm;
-    return io::load_mesh(kIct, o);
+    return io::load_mesh(kIct);
   }();
   return mesh.ok() ? &mesh.value() : nullptr;
 }
 }  // namespace
 
 TEST(AutoRigIct, FindsBothEyesBothLidOpeningsAndTheLashes) {
-  if (!std::filesystem::exists(kIct)) GTEST_SKIP() << "ICT-FaceKit head not found at " << kIct << " (../shared absent)";
+  if (!std::filesystem::exists(kIct)) GTEST_SKIP() << "ICT-FaceKit head not found at " << kIct << " (the shipped head is missing)";
   const Mesh* m = ict_mesh();
   ASSERT_NE(m, nullptr);
   RigReport report;
@@ -63,7 +61,7 @@ TEST(AutoRigIct, FindsBothEyesBothLidOpeningsAndTheLashes) {
 // The scan, transformed, is rigged the same: moved and turned by 20°, without
 // its lashes, and with its quads split the other way.
 TEST(AutoRigIct, TransformedScanIsRiggedTheSame) {
-  if (!std::filesystem::exists(kIct)) GTEST_SKIP() << "ICT-FaceKit head not found at " << kIct << " (../shared absent)";
+  if (!std::filesystem::exists(kIct)) GTEST_SKIP() << "ICT-FaceKit head not found at " << kIct << " (the shipped head is missing)";
   const Mesh* m = ict_mesh();
   ASSERT_NE(m, nullptr);
   auto truth = auto_rig(*m);
@@ -133,7 +131,7 @@ TEST(AutoRigIct, TransformedScanIsRiggedTheSame) {
 // lies within it, the cornea bulges beyond the posterior sphere, and the
 // profile at the back is that sphere.
 TEST(AutoRigIct, MeasuredGlobeContainsTheScansEyeball) {
-  if (!std::filesystem::exists(kIct)) GTEST_SKIP() << "ICT-FaceKit head not found at " << kIct << " (../shared absent)";
+  if (!std::filesystem::exists(kIct)) GTEST_SKIP() << "ICT-FaceKit head not found at " << kIct << " (the shipped head is missing)";
   const Mesh* m = ict_mesh();
   ASSERT_NE(m, nullptr);
   RigReport report;

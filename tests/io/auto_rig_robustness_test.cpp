@@ -177,7 +177,7 @@ TEST(AutoRigFailures, NoEyesOneEyeAndEyesNotSeparateFromTheSkin) {
 // still bound to the same margin vertices.
 TEST(AutoRigIct, RotatedBy20DegreesDetectsThePrimaryDirectionAndKeepsTheLashes) {
   if (!std::filesystem::exists(test::kIctHead))
-    GTEST_SKIP() << "ICT-FaceKit head not found at " << test::kIctHead << " (../shared absent)";
+    GTEST_SKIP() << "ICT-FaceKit head not found at " << test::kIctHead << " (the shipped head is missing)";
   const Head* ict = test::rigged_ict_head();
   ASSERT_NE(ict, nullptr) << "ICT could not be loaded or rigged";
   const struct {

@@ -104,7 +104,7 @@ TEST(AutoRigUnnamed, BuiltinHeadPiecesAreClassifiedByShape) {
 // strips are lashes, bound to this eye's margin.
 TEST(AutoRigUnnamed, IctWithoutNamesIsRiggedOnTheSkinWithTheLashesBound) {
   if (!std::filesystem::exists(test::kIctHead))
-    GTEST_SKIP() << "ICT-FaceKit head not found at " << test::kIctHead << " (../shared absent)";
+    GTEST_SKIP() << "ICT-FaceKit head not found at " << test::kIctHead << " (the shipped head is missing)";
   const Head* named = test::rigged_ict_head();
   ASSERT_NE(named, nullptr);
   const Mesh m = unnamed(named->mesh, "");
@@ -164,7 +164,7 @@ TEST(AutoRigUnnamed, IctWithoutNamesIsRiggedOnTheSkinWithTheLashesBound) {
 // teeth (17039..) and gums (14062) neither skin nor lashes.
 TEST(AutoRigUnnamed, IctPiecesAreClassifiedByGeometry) {
   if (!std::filesystem::exists(test::kIctHead))
-    GTEST_SKIP() << "ICT-FaceKit head not found at " << test::kIctHead << " (../shared absent)";
+    GTEST_SKIP() << "ICT-FaceKit head not found at " << test::kIctHead << " (the shipped head is missing)";
   const Head* named = test::rigged_ict_head();
   ASSERT_NE(named, nullptr);
   const Mesh m = unnamed(named->mesh, "");
@@ -191,7 +191,7 @@ TEST(AutoRigUnnamed, IctPiecesAreClassifiedByGeometry) {
 // part called "default"): geometry still finds the strips and binds them.
 TEST(AutoRigUnnamed, IctWithUnnamedLashesNextToANamedFaceBindsThem) {
   if (!std::filesystem::exists(test::kIctHead))
-    GTEST_SKIP() << "ICT-FaceKit head not found at " << test::kIctHead << " (../shared absent)";
+    GTEST_SKIP() << "ICT-FaceKit head not found at " << test::kIctHead << " (the shipped head is missing)";
   const Head* named = test::rigged_ict_head();
   ASSERT_NE(named, nullptr);
   Mesh m = named->mesh;

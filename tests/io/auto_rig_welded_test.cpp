@@ -51,7 +51,7 @@ TEST(AutoRigWelded, BuiltinHeadEyeJoinedToTheSkinIsRefusedNamingTheEye) {
 // "succeeded" with the iris shell (13.86 mm) taken for the eye.
 TEST(AutoRigWelded, IctScleraJoinedToTheFaceIsRefusedNamingTheEye) {
   if (!std::filesystem::exists(test::kIctHead))
-    GTEST_SKIP() << "ICT-FaceKit head not found at " << test::kIctHead << " (../shared absent)";
+    GTEST_SKIP() << "ICT-FaceKit head not found at " << test::kIctHead << " (the shipped head is missing)";
   const Head* ict = test::rigged_ict_head();
   ASSERT_NE(ict, nullptr);
   const int face = ict->mesh.find_part("M_Face");

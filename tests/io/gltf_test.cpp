@@ -1,7 +1,8 @@
 // glTF 2.0 reader and writer: the contract of palpebra/io/gltf.hpp (round trips
 // through .gltf and .glb keep geometry, welding and parts; node transforms; every
 // accessor checked, errors naming the JSON field; uris kept inside the folder; the
-// writer's output passes the Khronos validator).
+// writer's output passes the Khronos validator; morph targets and sparse accessors
+// (glTF 2.0 sections 3.7.2.2 and 3.6.2.3) written and read back).
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -117,6 +118,107 @@ TEST(GltfWriter, FileIsInMetresAndGlbHasTheMagic) {
   auto as_mm = io::parse_gltf(*text, "x.gltf", ".", {io::Units::mm});
   ASSERT_TRUE(as_m.ok() && as_mm.ok());
   EXPECT_NEAR(as_mm->positions[3].x() * 1000, as_m->positions[3].x(), 1e-3);
+}
+
+// Two sparse morph targets on the parts mesh: "lift" moves vertices 1, 4 and 9,
+// "push" vertex 0 only.
+std::vector<io::MorphTarget> two_targets() {
+  return {{"lift", {1, 4, 9}, {Vec3(0, 1.5f, 0), Vec3(0.25f, 2, 0), Vec3(0, 0, -3)}}, {"push", {0}, {Vec3(0, 0, 0.75f)}}};
+}
+
+// Writing targets and reading them back keeps their names, vertices and deltas
+// (mm), in metres and under the millimetre node, in .gltf and .glb; with compact
+// indices and the millimetre node the positions are the mesh's own floats.
+TEST(GltfRoundTrip, MorphTargetsComeBackWithTheirNamesVerticesAndDeltas) {
+  const Mesh m = test::make_parts_mesh();
+  for (bool mm_node : {false, true})
+    for (auto container : {io::GltfContainer::json, io::GltfContainer::binary}) {
+      SCOPED_TRACE(std::string(mm_node ? "mm node, " : "metres, ") + (container == io::GltfContainer::json ? "json" : "glb"));
+      io::GltfWriteOptions o;
+      o.targets = two_targets();
+      o.compact_indices = mm_node;
+      o.millimetre_node = mm_node;
+      auto bytes = io::encode_gltf(m, container, o);
+      ASSERT_TRUE(bytes.ok()) << bytes.error().message;
+      auto back = io::parse_gltf_with_targets(*bytes, "t.gltf", ".");
+      ASSERT_TRUE(back.ok()) << back.error().message;
+      ASSERT_EQ(back->mesh.vertex_count(), m.vertex_count());
+      EXPECT_EQ(back->mesh.triangles, m.triangles);
+      if (mm_node) EXPECT_EQ(back->mesh.positions, m.positions);
+      ASSERT_EQ(back->targets.size(), 2u);
+      for (size_t k = 0; k < 2; ++k) {
+        const io::MorphTarget& want = two_targets()[k];
+        EXPECT_EQ(back->targets[k].name, want.name);
+        EXPECT_EQ(back->targets[k].vertices, want.vertices);
+        for (size_t i = 0; i < want.deltas.size(); ++i)
+          EXPECT_LE((back->targets[k].deltas[i] - want.deltas[i]).norm(), 1e-6f);
+      }
+      if (container == io::GltfContainer::json) {
+        const json doc = json::parse(*bytes);
+        const auto& acc = doc["accessors"][doc["meshes"][0]["primitives"][0]["targets"][0]["POSITION"].get<int>()];
+        EXPECT_EQ(acc["sparse"]["count"], 3);
+        EXPECT_EQ(acc["sparse"]["indices"]["componentType"], mm_node ? 5123 : 5125);
+        EXPECT_EQ(doc["meshes"][0]["extras"]["targetNames"], json::array({"lift", "push"}));
+      }
+    }
+}
+
+// A target with vertices out of order, out of range or without a delta each is refused.
+TEST(GltfWriter, BadTargetsAreRefusedNamingTheTarget) {
+  const Mesh m = test::make_parts_mesh();
+  io::GltfWriteOptions o;
+  o.targets = {{"bad", {4, 2}, {Vec3::Zero(), Vec3::Zero()}}};
+  auto unsorted = io::encode_gltf(m, io::GltfContainer::json, o);
+  ASSERT_FALSE(unsorted.ok());
+  EXPECT_NE(unsorted.error().message.find("morph target 'bad': vertex 2 after 4, expected strictly increasing"),
+            std::string::npos) << unsorted.error().message;
+  o.targets = {{"far", {100000}, {Vec3::Zero()}}};
+  auto far = io::encode_gltf(m, io::GltfContainer::json, o);
+  ASSERT_FALSE(far.ok());
+  EXPECT_NE(far.error().message.find("vertex 100000 is out of range"), std::string::npos) << far.error().message;
+  o.targets = {{"short", {1, 2}, {Vec3::Zero()}}};
+  EXPECT_FALSE(io::encode_gltf(m, io::GltfContainer::json, o).ok());
+}
+
+// A sparse POSITION accessor (glTF 2.0 section 3.6.2.3): the base elements with
+// the listed ones replaced.
+TEST(GltfReader, SparsePositionsReplaceTheListedElements) {
+  Handmade h;
+  const size_t idx_at = h.bin.size();
+  append<uint8_t>(h.bin, {2, 0, 0, 0});  // one index (uint8), padded
+  const size_t val_at = h.bin.size();
+  append<float>(h.bin, {0.5f, 0.25f, 0.125f});
+  h.doc["buffers"][0]["byteLength"] = h.bin.size();
+  h.doc["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", idx_at}, {"byteLength", 1}});
+  h.doc["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", val_at}, {"byteLength", 12}});
+  h.doc["accessors"][0]["sparse"] = {{"count", 1},
+                                     {"indices", {{"bufferView", 2}, {"componentType", 5121}}},
+                                     {"values", {{"bufferView", 3}}}};
+  h.doc["accessors"][0].erase("min");
+  h.doc["accessors"][0].erase("max");
+  auto m = h.parse();
+  ASSERT_TRUE(m.ok()) << m.error().message;
+  EXPECT_NEAR(m->positions[0].x(), 10, 1e-4);  // untouched
+  EXPECT_NEAR(m->positions[2].x(), 500, 1e-4);
+  EXPECT_NEAR(m->positions[2].z(), 125, 1e-4);
+}
+
+// Primitives sharing one vertex block must carry the same targets: otherwise the
+// welded mesh would have two different deltas for one vertex.
+TEST(GltfReader, PrimitivesSharingVerticesWithDifferentTargetsAreRefused) {
+  const Mesh m = test::make_parts_mesh();
+  io::GltfWriteOptions o;
+  o.targets = two_targets();
+  auto bytes = io::encode_gltf(m, io::GltfContainer::json, o);
+  ASSERT_TRUE(bytes.ok());
+  json doc = json::parse(*bytes);
+  doc["meshes"][0]["primitives"][1]["targets"].erase(1);
+  auto r = io::parse_gltf_with_targets(doc.dump(), "t.gltf", ".");
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().message.find("t.gltf: meshes[0].primitives[1].targets: mesh 'palpebra', its morph targets differ "
+                                   "from those of primitives[0]"),
+            std::string::npos)
+      << r.error().message;
 }
 
 TEST(GltfReader, HandmadeTriangleIsReadInMillimetres) {
@@ -417,9 +519,16 @@ TEST(GltfWriter, OutputPassesTheKhronosValidator) {
   ASSERT_TRUE(io::save_mesh(test::make_parts_mesh(), dir / "parts.gltf").ok());
   ASSERT_TRUE(io::save_mesh(test::make_parts_mesh(), dir / "parts.glb").ok());
   ASSERT_TRUE(io::save_mesh(no_uv, dir / "no_uv.glb").ok());
+  io::GltfWriteOptions o;
+  o.targets = two_targets();
+  o.compact_indices = o.millimetre_node = true;
+  auto targets = io::encode_gltf(test::make_parts_mesh(), io::GltfContainer::binary, o);
+  ASSERT_TRUE(targets.ok()) << targets.error().message;
+  std::ofstream(dir / "targets.glb", std::ios::binary) << *targets;
   const std::string report = (dir / "report.json").string();
   const std::string cmd = "node " + (src / "scripts/validate-gltf.mjs").string() + " " + (dir / "parts.gltf").string() +
-                          " " + (dir / "parts.glb").string() + " " + (dir / "no_uv.glb").string() + " > " + report + " 2>&1";
+                          " " + (dir / "parts.glb").string() + " " + (dir / "no_uv.glb").string() + " " +
+                          (dir / "targets.glb").string() + " > " + report + " 2>&1";
   const int rc = std::system(cmd.c_str());
   std::ifstream in(report);
   const std::string text((std::istreambuf_iterator<char>(in)), {});

@@ -1,5 +1,5 @@
 // io::load_head, the one place the commands and the viewer get their head
-// from: the built-in head by name, a file with --units, rigged from --rig or on
+// from: the scanned head ("default") and the built-in head ("builtin") by name, a file with --units, rigged from --rig or on
 // the fly, and the errors that name what is wrong (issue #7: "every command
 // takes --rig FILE with --head FILE; without --rig, the head is rigged on the fly").
 #include <gtest/gtest.h>
@@ -11,6 +11,7 @@
 #include "palpebra/io/head_source.hpp"
 #include "palpebra/io/mesh_file.hpp"
 #include "palpebra/io/rig_file.hpp"
+#include "palpebra/io/scanned_head.hpp"
 
 using namespace palpebra;
 namespace fs = std::filesystem;
@@ -27,16 +28,33 @@ fs::path scratch(const std::string& name) {
 }
 }  // namespace
 
-TEST(HeadSource, BuiltinByEitherNameIsTheGeneratedHeadAndRig) {
-  EXPECT_TRUE(io::is_builtin_head("default"));
+TEST(HeadSource, BuiltinIsTheGeneratedHeadAndRig) {
   EXPECT_TRUE(io::is_builtin_head("builtin"));
+  EXPECT_FALSE(io::is_builtin_head("default"));
   EXPECT_FALSE(io::is_builtin_head("head.obj"));
-  for (const char* name : {"default", "builtin"}) {
-    auto h = io::load_head({name, "", ""});
-    ASSERT_TRUE(h.ok()) << h.error().message;
-    EXPECT_EQ(h->mesh.positions.size(), builtin().mesh.positions.size());
-    EXPECT_EQ(h->rig.eyes[0].upper_margin, builtin().rig.eyes[0].upper_margin);
+  auto h = io::load_head({"builtin", "", ""});
+  ASSERT_TRUE(h.ok()) << h.error().message;
+  EXPECT_EQ(h->mesh.positions.size(), builtin().mesh.positions.size());
+  EXPECT_EQ(h->rig.eyes[0].upper_margin, builtin().rig.eyes[0].upper_margin);
+}
+
+// Issue #18: "default" names the shipped scanned head (the ICT-FaceKit's 26,719
+// vertices), auto-rigged like any file: two eyes with both lid margins.
+TEST(HeadSource, DefaultIsTheShippedScannedHeadRiggedOnTheFly) {
+  EXPECT_TRUE(io::is_default_head("default"));
+  EXPECT_FALSE(io::is_default_head("builtin"));
+  EXPECT_EQ(io::HeadSource{}.head, "default");
+  auto mesh = io::load_head_mesh({"default", "", ""});
+  ASSERT_TRUE(mesh.ok()) << mesh.error().message;
+  EXPECT_EQ(mesh->positions.size(), io::kIctVertexCount);
+  auto h = io::load_head({"default", "", ""});
+  ASSERT_TRUE(h.ok()) << h.error().message;
+  EXPECT_EQ(h->mesh.positions.size(), io::kIctVertexCount);
+  for (const EyeRig& e : h->rig.eyes) {
+    EXPECT_FALSE(e.upper_margin.empty());
+    EXPECT_FALSE(e.lower_margin.empty());
   }
+  EXPECT_EQ(h->mesh.normals.size(), h->mesh.positions.size());
 }
 
 TEST(HeadSource, FileWithASavedRigOrRiggedOnTheFly) {
@@ -75,7 +93,7 @@ TEST(HeadSource, ErrorsNameTheOptionOrTheFileAndWhatIsMissing) {
   auto missing = io::load_head({"/nonexistent/head.obj", "", ""});
   ASSERT_FALSE(missing.ok());
   EXPECT_NE(missing.error().message.find("/nonexistent/head.obj"), std::string::npos);
-  auto no_rig = io::load_head({"default", "", "/nonexistent/head.rig.json"});
+  auto no_rig = io::load_head({"builtin", "", "/nonexistent/head.rig.json"});
   ASSERT_FALSE(no_rig.ok());
   EXPECT_NE(no_rig.error().message.find("/nonexistent/head.rig.json"), std::string::npos);
 }

@@ -15,14 +15,14 @@
 namespace palpebra {
 namespace {
 
-const std::filesystem::path kIct = std::filesystem::path(PALPEBRA_SHARED_DIR) / "assets/ict-facekit/generic_neutral_mesh.obj";
+const std::filesystem::path kIct = std::filesystem::path(PALPEBRA_SOURCE_DIR) / "assets/heads/ict-facekit.glb";
 
 class IctHead : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     if (!std::filesystem::exists(kIct)) return;
     const auto t0 = std::chrono::steady_clock::now();
-    auto m = io::load_mesh(kIct, {io::Units::cm});
+    auto m = io::load_mesh(kIct);
     load_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (m.ok()) mesh = new Mesh(std::move(m).value());
     else error = m.error().message;
@@ -32,7 +32,7 @@ class IctHead : public ::testing::Test {
     mesh = nullptr;
   }
   void SetUp() override {
-    if (!std::filesystem::exists(kIct)) GTEST_SKIP() << "ICT-FaceKit head not found at " << kIct << " (shared assets absent)";
+    if (!std::filesystem::exists(kIct)) GTEST_SKIP() << "ICT-FaceKit head not found at " << kIct << " (the shipped head is missing)";
     ASSERT_NE(mesh, nullptr) << error;
   }
   static SphereFit fit_range(uint32_t first, uint32_t last) {
@@ -57,14 +57,14 @@ TEST_F(IctHead, LoadsAllVerticesNumberedAsTheFileWithItsMaterialParts) {
   // The left sclera is exactly the README's first half of the left eyeball range.
   auto sclera = mesh->vertices_of_part(static_cast<uint16_t>(mesh->find_part("M_ScleraLeft")));
   EXPECT_EQ(sclera.front(), 21451u);
-  // Centimetres became millimetres: the head is about 20 cm, i.e. 200 mm, tall.
+  // The kit's centimetres, shipped as metres, became millimetres: the head is about 200 mm tall.
   float lo = 1e9f, hi = -1e9f;
   for (const Vec3& p : mesh->positions) lo = std::min(lo, p.y()), hi = std::max(hi, p.y());
   EXPECT_GT(hi - lo, 150.0f);
   EXPECT_LT(hi - lo, 400.0f);
 }
 
-TEST_F(IctHead, LoadsInWellUnderASecond) { EXPECT_LT(load_seconds, 1.0) << "2.5 MB OBJ took " << load_seconds << " s"; }
+TEST_F(IctHead, LoadsInWellUnderASecond) { EXPECT_LT(load_seconds, 1.0) << "the 3 MB shipped .glb took " << load_seconds << " s"; }
 
 TEST_F(IctHead, DetectsBothEyeballsAtTheKitsEyeballRanges) {
   auto eyes = detect_eyeballs(*mesh);

@@ -37,7 +37,7 @@ LidState state_of(double yaw, double pitch, double blink) {
 }  // namespace
 
 TEST(LidsOnScannedHead, ThesisCalibrationClearanceAndBlinkHoldOnIct) {
-  if (!std::filesystem::exists(kIct)) GTEST_SKIP() << "ICT-FaceKit head not found at " << kIct << " (../shared absent)";
+  if (!std::filesystem::exists(kIct)) GTEST_SKIP() << "ICT-FaceKit head not found at " << kIct << " (the shipped head is missing)";
   const Head* h = ict_head();
   ASSERT_NE(h, nullptr);
   const std::array<std::vector<uint32_t>, 2> clearances = {clearance_vertices(h->mesh, h->rig.eyes[0]),
@@ -182,7 +182,7 @@ void expect_lids_stay_off_the_midline(const Head& h, const char* head_name) {
 TEST(LidRegionsStayOffTheMidline, BuiltinHead) { expect_lids_stay_off_the_midline(make_builtin_head(), "built-in head"); }
 
 TEST(LidRegionsStayOffTheMidline, Ict) {
-  if (!std::filesystem::exists(kIct)) GTEST_SKIP() << "ICT-FaceKit head not found at " << kIct << " (../shared absent)";
+  if (!std::filesystem::exists(kIct)) GTEST_SKIP() << "ICT-FaceKit head not found at " << kIct << " (the shipped head is missing)";
   const Head* h = ict_head();
   ASSERT_NE(h, nullptr);
   expect_lids_stay_off_the_midline(*h, "ICT");

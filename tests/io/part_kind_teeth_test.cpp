@@ -43,10 +43,8 @@ TEST(PartKindTeeth, RecordedByTheWritersAndReadBack) {
 
 TEST(PartKindTeeth, IctTeethAndGumsAreTeeth) {
   if (!std::filesystem::exists(test::kIctHead))
-    GTEST_SKIP() << "ICT-FaceKit head not found at " << test::kIctHead << " (../shared absent)";
-  io::MeshLoadOptions o;
-  o.units = io::Units::cm;
-  auto m = io::load_mesh(test::kIctHead, o);
+    GTEST_SKIP() << "ICT-FaceKit head not found at " << test::kIctHead << " (the shipped head is missing)";
+  auto m = io::load_mesh(test::kIctHead);
   ASSERT_TRUE(m.ok()) << m.error().message;
   for (const char* name : {"M_Teeth", "M_GumsTongue"}) {
     const int p = m->find_part(name);

@@ -26,7 +26,7 @@ using namespace palpebra;
 using namespace palpebra::render;
 
 namespace {
-const std::filesystem::path kIct = std::filesystem::path(PALPEBRA_SHARED_DIR) / "assets/ict-facekit/generic_neutral_mesh.obj";
+const std::filesystem::path kIct = std::filesystem::path(PALPEBRA_SOURCE_DIR) / "assets/heads/ict-facekit.glb";
 
 // Crossing-number point-in-polygon.
 bool inside(const std::vector<Vec2>& poly, float x, float y) {
@@ -40,10 +40,8 @@ bool inside(const std::vector<Vec2>& poly, float x, float y) {
 }  // namespace
 
 TEST(IctPupil, DrawnPupilCoversTheScansPupilHoleWithTheEyeTurnedOut) {
-  if (!std::filesystem::exists(kIct)) GTEST_SKIP() << "ICT-FaceKit head not found at " << kIct << " (../shared absent)";
-  io::MeshLoadOptions o;
-  o.units = io::Units::cm;
-  auto mesh = io::load_mesh(kIct, o);
+  if (!std::filesystem::exists(kIct)) GTEST_SKIP() << "ICT-FaceKit head not found at " << kIct << " (the shipped head is missing)";
+  auto mesh = io::load_mesh(kIct);
   ASSERT_TRUE(mesh.ok()) << mesh.error().message;
   auto rig = auto_rig(*mesh);
   ASSERT_TRUE(rig.ok()) << rig.error().message;

@@ -1,7 +1,9 @@
 // palpebra/io/head_source.hpp: where a program's head comes from, one place for
-// the `palpebra` commands and the viewer: the built-in head or a mesh file
-// (OBJ / glTF, in the given units), rigged by a rig file from `palpebra rig`
-// or, without one, automatically (palpebra/head/auto_rig.hpp).
+// the `palpebra` commands and the viewer: "default", the shipped scanned head
+// (ICT-FaceKit, palpebra/io/scanned_head.hpp, found as data_dir.hpp says),
+// "builtin", the procedural head, or a mesh file (OBJ / glTF, in the given
+// units), rigged by a rig file from `palpebra rig` or, without one,
+// automatically (palpebra/head/auto_rig.hpp).
 #pragma once
 
 #include <string>
@@ -12,22 +14,25 @@
 namespace palpebra::io {
 
 struct HeadSource {
-  std::string head = "default";  // "default" (or "builtin") for the built-in head, or a mesh file (.obj, .gltf, .glb)
-  std::string units;             // "", "mm", "cm" or "m" ("": mm for OBJ, metres for glTF)
+  std::string head = "default";  // "default" (the scanned head), "builtin" (the procedural head), or a mesh file (.obj, .gltf, .glb)
+  std::string units;             // "", "mm", "cm" or "m" ("": mm for OBJ, metres for glTF); a head file's only
   std::string rig;               // a rig file from `palpebra rig --out`; empty: rig on the fly
 };
 
-// True for the names of the built-in head ("default", "builtin").
+// True for "builtin", the procedural head (palpebra/head/builtin_head.hpp).
 bool is_builtin_head(const std::string& head);
+// True for "default", the shipped scanned head.
+bool is_default_head(const std::string& head);
 
 // The mesh alone (no rig), in millimetres. Errors name the file (and line or
-// field); bad units name --units.
+// field); bad units name --units. --units applies to a head file only.
 Result<Mesh> load_head_mesh(const HeadSource& source);
 
 // The mesh and its rig: read from `source.rig` (checked against the mesh, see
 // rig_file.hpp) or found by the auto-rig; "<file>: cannot rig this head: ..."
 // when the auto-rig fails. The built-in head without a rig file is its own
-// generated rig. Normals are computed when the file has none.
+// generated rig; the scanned head is auto-rigged like any file. Normals are
+// computed when the file has none.
 Result<Head> load_head(const HeadSource& source);
 
 }  // namespace palpebra::io

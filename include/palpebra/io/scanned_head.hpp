@@ -36,6 +36,10 @@ Result<MeshWithTargets> load_ict_kit(const std::filesystem::path& folder);
 // same bytes).
 Result<std::string> encode_ict_asset(const MeshWithTargets& kit);
 
+// The full mesh of target `name`: the neutral mesh with that target's deltas
+// added; an error names the target when the head has no target of that name.
+Result<Mesh> target_mesh(const MeshWithTargets& head, std::string_view name);
+
 // The shipped scanned head, found by find_shipped_head (palpebra/io/data_dir.hpp),
 // with its 14 targets; checked to have the kit's vertex count and shapes.
 Result<MeshWithTargets> load_scanned_head();
