@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # README command 1: installs everything (Debian 12 packages), builds, and runs
-# palpebra's main job on the built-in head: 10 s of living eyes written as
+# palpebra's main job on the default head (the shipped ICT-FaceKit scan): 10 s of living eyes written as
 # demo.glb (animated glTF), demo.mp4 (1280x720 video) and demo.csv (state per frame).
 #   scripts/demo.sh [OUT_DIR]
 set -euo pipefail

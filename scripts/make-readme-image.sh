@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Regenerates the README's picture from the built-in head: the four lid methods
+# Regenerates the README's picture from the default (scanned) head: the four lid methods
 # at 15° up and 15° down (the thesis's Figs. 4.6-4.7, done with palpebra's renderer).
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -106,7 +106,7 @@ int run_bench(const BenchOptions& o) {
     }
   }
   // --ict auto: the shipped scanned head; a folder: the kit's OBJs there.
-  const std::filesystem::path ict_dir = o.ict == "auto" || o.ict == "none" ? std::filesystem::path() : o.ict;
+  const std::filesystem::path ict_dir = o.ict == "auto" || o.ict == "none" ? std::filesystem::path() : std::filesystem::path(o.ict);
   if (!ict_dir.empty() && !std::filesystem::exists(ict_dir / "generic_neutral_mesh.obj")) {
     std::fprintf(stderr, "palpebra bench: --ict %s: expected an ICT-FaceKit folder with generic_neutral_mesh.obj\n",
                  ict_dir.string().c_str());

@@ -31,7 +31,7 @@ const fs::path& animated(const std::string& tag) {
   if (it != done.end()) return it->second;
   const fs::path dir = cli_scratch("animate_" + tag + "_" + std::to_string(::getpid()));
   fs::create_directories(dir);
-  const auto r = run_cli("animate --spec '" + kSpec + "' --out '" + (dir / "a.glb").string() + "' --csv '" +
+  const auto r = run_cli("animate --head builtin --spec '" + kSpec + "' --out '" + (dir / "a.glb").string() + "' --csv '" +
                          (dir / "a.csv").string() + "' --livelink-out '" + (dir / "a_livelink.csv").string() + "'");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   return done[tag] = dir;
@@ -97,7 +97,7 @@ TEST(AnimateCommand, LongerClipGivesTheSameBytesTwiceAndPosesEachFrameOnce) {
   std::array<std::string, 2> glb, csv, err;
   for (size_t i = 0; i < 2; ++i) {
     const fs::path out = dir / (i == 0 ? "a0" : "a1");
-    const auto r = run_cli("animate --spec '" + (dir / "long.toml").string() + "' --out '" + out.string() +
+    const auto r = run_cli("animate --head builtin --spec '" + (dir / "long.toml").string() + "' --out '" + out.string() +
                            ".glb' --csv '" + out.string() + ".csv'");
     ASSERT_EQ(r.exit_code, 0) << r.err;
     glb[i] = slurp(out.string() + ".glb");
@@ -140,7 +140,7 @@ void expect_same_times_and_eyes(const fs::path& exported, const fs::path& import
 TEST(AnimateCommand, LiveLinkExportThenImportReproducesTheEyes) {
   const fs::path dir = animated("first");
   const fs::path back = cli_scratch("animate_livelink_back_" + std::to_string(::getpid()) + ".csv");
-  const auto r = run_cli("animate --livelink '" + (dir / "a_livelink.csv").string() + "' --csv '" + back.string() + "'");
+  const auto r = run_cli("animate --head builtin --livelink '" + (dir / "a_livelink.csv").string() + "' --csv '" + back.string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   expect_same_times_and_eyes(dir / "a.csv", back, "30 fps");
 }
@@ -154,11 +154,11 @@ TEST(AnimateCommand, LiveLinkRoundTripKeepsTheTimesAt24And2997And60Fps) {
     fs::create_directories(dir);
     std::ofstream(dir / "s.toml") << "duration_s = 1.5\nfps = " << fps
                                   << "\nseed = 4\nmode = \"talking\"\nblink_times_s = [0.4]\n";
-    auto r = run_cli("animate --spec '" + (dir / "s.toml").string() + "' --csv '" + (dir / "a.csv").string() +
+    auto r = run_cli("animate --head builtin --spec '" + (dir / "s.toml").string() + "' --csv '" + (dir / "a.csv").string() +
                      "' --livelink-out '" + (dir / "a_ll.csv").string() + "'");
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_EQ(slurp(dir / "a_ll.csv").find(",-0,"), std::string::npos) << "no negative zeros";
-    r = run_cli("animate --livelink '" + (dir / "a_ll.csv").string() + "' --csv '" + (dir / "b.csv").string() + "'");
+    r = run_cli("animate --head builtin --livelink '" + (dir / "a_ll.csv").string() + "' --csv '" + (dir / "b.csv").string() + "'");
     ASSERT_EQ(r.exit_code, 0) << r.err;
     expect_same_times_and_eyes(dir / "a.csv", dir / "b.csv", std::string(fps) + " fps");
   }
@@ -179,7 +179,7 @@ TEST(AnimateCommand, UnevenGazeCsvKeepsItsTimelineInTheGlbAndStateCsv) {
     for (int i = 0; i <= 20; ++i) row(i * 0.025);
     for (int i = 1; i <= 10; ++i) row(0.5 + i * 0.05);
   }
-  const auto r = run_cli("animate --gaze '" + (dir / "g.csv").string() + "' --out '" + (dir / "g.glb").string() +
+  const auto r = run_cli("animate --head builtin --gaze '" + (dir / "g.csv").string() + "' --out '" + (dir / "g.glb").string() +
                          "' --csv '" + (dir / "g_state.csv").string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("resampled onto 41 frames at 40 fps"), std::string::npos) << r.err;
@@ -207,7 +207,7 @@ TEST(AnimateCommand, UnevenGazeCsvKeepsItsTimelineInTheGlbAndStateCsv) {
 TEST(AnimateCommand, AFitMissingTheToleranceFailsAndLeavesNoFile) {
   const fs::path out = cli_scratch("animate_tolerance_" + std::to_string(::getpid()) + ".glb");
   fs::remove(out);
-  const auto r = run_cli("animate --spec '" + kSpec + "' --out '" + out.string() + "' --fit-rms-mm 0 --fit-max-mm 0");
+  const auto r = run_cli("animate --head builtin --spec '" + kSpec + "' --out '" + out.string() + "' --fit-rms-mm 0 --fit-max-mm 0");
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.err.find(out.string() + ": the morph-target basis misses the fit tolerance: "), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("required at most 0.0000 mm RMS and 0.0000 mm max"), std::string::npos) << r.err;
@@ -219,16 +219,16 @@ TEST(AnimateCommand, AFitMissingTheToleranceFailsAndLeavesNoFile) {
 TEST(AnimateCommand, MalformedInputsNameTheLine) {
   const fs::path gaze = cli_scratch("bad_gaze.csv");
   std::ofstream(gaze) << "t_s,yaw_deg,pitch_deg\n0,0,0\n0.1,5\n";
-  auto r = run_cli("animate --gaze '" + gaze.string() + "' --csv /tmp/never.csv");
+  auto r = run_cli("animate --head builtin --gaze '" + gaze.string() + "' --csv /tmp/never.csv");
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.err.find(gaze.string() + ":3: expected 3 columns"), std::string::npos) << r.err;
   const fs::path spec = cli_scratch("bad_spec.toml");
   std::ofstream(spec) << "duration_s = 2\n[[timeline]]\nt_s = 1\nkind = \"stare\"\n";
-  r = run_cli("animate --spec '" + spec.string() + "' --csv /tmp/never.csv");
+  r = run_cli("animate --head builtin --spec '" + spec.string() + "' --csv /tmp/never.csv");
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.err.find(spec.string() + ":4:8: timeline[0].kind"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists("/tmp/never.csv"));
-  r = run_cli("animate --csv /tmp/never.csv");
+  r = run_cli("animate --head builtin --csv /tmp/never.csv");
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.err.find("give exactly one of --spec"), std::string::npos);
 }

@@ -21,8 +21,8 @@ using palpebra::test::run_cli;
 namespace fs = std::filesystem;
 
 TEST(ExpressionOptions, PoseJsonCarriesTheExpressionAndAu5WidensTheEye) {
-  const auto plain = run_cli("pose --json");
-  const auto wide = run_cli("pose --au 1:0.5,5:1 --json");
+  const auto plain = run_cli("pose --head builtin --json");
+  const auto wide = run_cli("pose --head builtin --au 1:0.5,5:1 --json");
   ASSERT_EQ(plain.exit_code, 0) << plain.err;
   ASSERT_EQ(wide.exit_code, 0) << wide.err;
   const auto p = nlohmann::json::parse(plain.out), w = nlohmann::json::parse(wide.out);
@@ -36,7 +36,7 @@ TEST(ExpressionOptions, PoseJsonCarriesTheExpressionAndAu5WidensTheEye) {
 }
 
 TEST(ExpressionOptions, PerSideAndEmotion) {
-  const auto r = run_cli("pose --au 5L:1 --emotion anger:0.5 --json");
+  const auto r = run_cli("pose --head builtin --au 5L:1 --emotion anger:0.5 --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_DOUBLE_EQ(j["expression"]["action_units"]["AU4"]["left"].get<double>(), 0.5);
@@ -48,12 +48,12 @@ TEST(ExpressionOptions, BadValuesAreClearErrors) {
   struct Case {
     std::string args, expect;
   } cases[] = {
-      {"pose --au 3:0.5 --json", "unknown AU 3; supported AUs: 1, 2, 4, 5, 6, 7, 9, 43, 45, 46"},
-      {"pose --au 5:1.5 --json", "--au: action units, item 1 '5:1.5': expected an intensity in [0, 1]"},
-      {"pose --au 5 --json", "expected AU:intensity"},
-      {"pose --emotion joy --json", "--emotion: emotion 'joy': unknown emotion; supported: surprise"},
-      {"pose --emotion fear:nan --json", "expected an intensity in [0, 1]"},
-      {"render --au 5:x --out /tmp/palpebra_expr_never.png", "--au: action units, item 1 '5:x': expected a number"},
+      {"pose --head builtin --au 3:0.5 --json", "unknown AU 3; supported AUs: 1, 2, 4, 5, 6, 7, 9, 43, 45, 46"},
+      {"pose --head builtin --au 5:1.5 --json", "--au: action units, item 1 '5:1.5': expected an intensity in [0, 1]"},
+      {"pose --head builtin --au 5 --json", "expected AU:intensity"},
+      {"pose --head builtin --emotion joy --json", "--emotion: emotion 'joy': unknown emotion; supported: surprise"},
+      {"pose --head builtin --emotion fear:nan --json", "expected an intensity in [0, 1]"},
+      {"render --head builtin --au 5:x --out /tmp/palpebra_expr_never.png", "--au: action units, item 1 '5:x': expected a number"},
   };
   for (const Case& c : cases) {
     const auto r = run_cli(c.args);
@@ -69,7 +69,7 @@ TEST(ExpressionOptions, BadValuesAreClearErrors) {
 TEST(ExpressionOptions, AnimatedGlbHasNamedExpressionTargetsWithAnimatedWeights) {
   const std::string spec = std::string(PALPEBRA_TEST_DATA_DIR) + "/behaviour/expressions.toml";
   const fs::path glb = palpebra::test::cli_scratch("expr_" + std::to_string(::getpid()) + ".glb");
-  const auto r = run_cli("animate --spec '" + spec + "' --out '" + glb.string() + "'");
+  const auto r = run_cli("animate --head builtin --spec '" + spec + "' --out '" + glb.string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   auto anim = palpebra::io::read_animated_gltf(glb);
   ASSERT_TRUE(anim.ok()) << anim.error().message;
@@ -106,8 +106,8 @@ TEST(ExpressionOptions, AnimateHoldsTheExpressionOverTheClip) {
   const std::string spec = std::string(PALPEBRA_TEST_DATA_DIR) + "/behaviour/short.toml";
   const fs::path a = palpebra::test::cli_scratch("expr_plain_" + std::to_string(::getpid()) + ".csv");
   const fs::path b = palpebra::test::cli_scratch("expr_wide_" + std::to_string(::getpid()) + ".csv");
-  ASSERT_EQ(run_cli("animate --spec '" + spec + "' --csv '" + a.string() + "'").exit_code, 0);
-  ASSERT_EQ(run_cli("animate --spec '" + spec + "' --au 5:1 --csv '" + b.string() + "'").exit_code, 0);
+  ASSERT_EQ(run_cli("animate --head builtin --spec '" + spec + "' --csv '" + a.string() + "'").exit_code, 0);
+  ASSERT_EQ(run_cli("animate --head builtin --spec '" + spec + "' --au 5:1 --csv '" + b.string() + "'").exit_code, 0);
   auto rows = [](const fs::path& p) {
     std::vector<std::vector<std::string>> out;
     std::stringstream ss(palpebra::test::slurp(p));
@@ -147,7 +147,7 @@ TEST(ExpressionOptions, AnimateHoldsTheExpressionOverTheClip) {
     EXPECT_DOUBLE_EQ(std::stod(ra[i][col("left_au5")]), 0.0) << "row " << i;
   }
   const fs::path c = palpebra::test::cli_scratch("expr_bad_" + std::to_string(::getpid()) + ".csv");
-  const auto bad = run_cli("animate --spec '" + spec + "' --emotion joy --csv '" + c.string() + "'");
+  const auto bad = run_cli("animate --head builtin --spec '" + spec + "' --emotion joy --csv '" + c.string() + "'");
   EXPECT_NE(bad.exit_code, 0);
   EXPECT_NE(bad.err.find("--emotion: emotion 'joy': unknown emotion"), std::string::npos) << bad.err;
   EXPECT_FALSE(fs::exists(c));
@@ -162,7 +162,7 @@ TEST(ExpressionOptions, AnimateEmotionWritesItsActionUnitsAndExpressionTargets) 
   const std::string spec = std::string(PALPEBRA_TEST_DATA_DIR) + "/behaviour/short.toml";
   const fs::path csv = palpebra::test::cli_scratch("expr_anger_" + std::to_string(::getpid()) + ".csv");
   const fs::path glb = palpebra::test::cli_scratch("expr_anger_" + std::to_string(::getpid()) + ".glb");
-  const auto r = run_cli("animate --spec '" + spec + "' --emotion anger --csv '" + csv.string() + "' --out '" +
+  const auto r = run_cli("animate --head builtin --spec '" + spec + "' --emotion anger --csv '" + csv.string() + "' --out '" +
                          glb.string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::vector<std::vector<std::string>> rows;

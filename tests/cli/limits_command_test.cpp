@@ -50,13 +50,13 @@ TEST(LimitsCommand, BadLimitSettingsAreUsageErrors) {
       {"--limit verts=3", "unknown limit 'verts', expected one of file_bytes, vertices, triangles, csv_rows, nesting_depth, gltf_nodes"},
       {"--limit vertices=many", "'many' is not a whole number >= 0 (write it as 5000000, 5e6, 5M or 512Mi)"}};
   for (const auto& [bad, expect] : cases) {
-    const auto r = run_cli(std::string("info ") + bad);
+    const auto r = run_cli(std::string("info --head builtin ") + bad);
     EXPECT_EQ(r.exit_code, 2) << bad;
     EXPECT_NE(r.err.find("--limit"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find(expect), std::string::npos) << r.err;
   }
   ::setenv("PALPEBRA_LIMITS", "vertices=x", 1);
-  const auto env = run_cli("info");
+  const auto env = run_cli("info --head builtin");
   ::unsetenv("PALPEBRA_LIMITS");
   EXPECT_EQ(env.exit_code, 2);
   EXPECT_NE(env.err.find("PALPEBRA_LIMITS"), std::string::npos) << env.err;

@@ -15,7 +15,7 @@ using palpebra::test::run_cli;
 // documented per-eye fields.
 TEST(PoseCommand, JsonHasTheDocumentedShapeForEveryMethod) {
   for (const char* method : {"eyeball-only", "waters-linear", "eye-muscle", "palpebra"}) {
-    const auto r = run_cli(std::string("pose --method ") + method + " --pitch 15 --yaw -10 --json");
+    const auto r = run_cli(std::string("pose --head builtin --method ") + method + " --pitch 15 --yaw -10 --json");
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const auto j = nlohmann::json::parse(r.out);
     EXPECT_EQ(j["method"], method);
@@ -32,7 +32,7 @@ TEST(PoseCommand, JsonHasTheDocumentedShapeForEveryMethod) {
 // canthi, mirrored left/right, the medial head nearer the midline than the
 // tail, and all of them above the eye centres.
 TEST(PoseCommand, JsonReportsTheBrowLandmarksAndHowTheyWereFound) {
-  const auto r = run_cli("pose --json");
+  const auto r = run_cli("pose --head builtin --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   const auto& b = j["expression"]["brow_landmarks"];
@@ -51,7 +51,7 @@ TEST(PoseCommand, JsonReportsTheBrowLandmarksAndHowTheyWereFound) {
 
 // The thesis calibration through the CLI: the upper lid rises 1.8 mm at 15° up.
 TEST(PoseCommand, ThesisCalibrationReproducesTable42ThroughTheCli) {
-  const auto r = run_cli("pose --method eye-muscle --pitch 15 --json");
+  const auto r = run_cli("pose --head builtin --method eye-muscle --pitch 15 --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_NEAR(j["eyes"]["left"]["upper_lid_mm"].get<double>(), 1.8, 0.05);
@@ -60,7 +60,7 @@ TEST(PoseCommand, ThesisCalibrationReproducesTable42ThroughTheCli) {
 
 // Gaze beyond the eye's range is clamped, with a warning that says so.
 TEST(PoseCommand, GazeBeyondRangeIsClampedWithAWarning) {
-  const auto r = run_cli("pose --method eyeball-only --pitch 80 --json");
+  const auto r = run_cli("pose --head builtin --method eyeball-only --pitch 80 --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("clamped"), std::string::npos);
   EXPECT_DOUBLE_EQ(nlohmann::json::parse(r.out)["eyes"]["left"]["pitch_deg"].get<double>(), 35.0);
@@ -70,13 +70,13 @@ TEST(PoseCommand, BadInputGivesAClearErrorAndNonZeroExit) {
   struct Case {
     std::string args, expect;
   } cases[] = {
-      {"pose --pitch nan --json", "--pitch: expected a finite angle"},
-      {"pose --yaw inf --json", "--yaw: expected a finite angle"},
-      {"pose --blink 1.5 --json", "--blink: expected a closure in [0, 1]"},
-      {"pose --blink -0.1 --json", "--blink: expected a closure in [0, 1]"},
-      {"pose --method blinky --json", "--method 'blinky': unknown method"},
-      {"pose --look-at 1,2 --json", "--look-at '1,2': expected three comma-separated numbers"},
-      {"pose --calibration /nonexistent/c.json --method eye-muscle --json", "/nonexistent/c.json: cannot open"},
+      {"pose --head builtin --pitch nan --json", "--pitch: expected a finite angle"},
+      {"pose --head builtin --yaw inf --json", "--yaw: expected a finite angle"},
+      {"pose --head builtin --blink 1.5 --json", "--blink: expected a closure in [0, 1]"},
+      {"pose --head builtin --blink -0.1 --json", "--blink: expected a closure in [0, 1]"},
+      {"pose --head builtin --method blinky --json", "--method 'blinky': unknown method"},
+      {"pose --head builtin --look-at 1,2 --json", "--look-at '1,2': expected three comma-separated numbers"},
+      {"pose --head builtin --calibration /nonexistent/c.json --method eye-muscle --json", "/nonexistent/c.json: cannot open"},
       {"pose --head /nonexistent/head.obj --json", "/nonexistent/head.obj"},
   };
   for (const Case& c : cases) {
@@ -89,7 +89,7 @@ TEST(PoseCommand, BadInputGivesAClearErrorAndNonZeroExit) {
 TEST(PoseCommand, MalformedCalibrationFileNamesTheField) {
   const auto path = palpebra::test::cli_scratch("bad_calibration.json");
   std::ofstream(path) << R"({"format":"palpebra-calibration","version":1,"methods":[{"method":"eye-muscle"}]})";
-  const auto r = run_cli("pose --method eye-muscle --calibration '" + path.string() + "' --json");
+  const auto r = run_cli("pose --head builtin --method eye-muscle --calibration '" + path.string() + "' --json");
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.err.find("methods[0].left: missing"), std::string::npos) << r.err;
 }
@@ -97,10 +97,10 @@ TEST(PoseCommand, MalformedCalibrationFileNamesTheField) {
 // calibrate --out then pose --calibration gives the same lids as on the fly.
 TEST(PoseCommand, SavedCalibrationGivesTheSameLidsAsOnTheFly) {
   const auto path = palpebra::test::cli_scratch("thesis_calibration.json");
-  const auto c = run_cli("calibrate --method eye-muscle --targets thesis --out '" + path.string() + "'");
+  const auto c = run_cli("calibrate --head builtin --method eye-muscle --targets thesis --out '" + path.string() + "'");
   ASSERT_EQ(c.exit_code, 0) << c.err;
-  const auto a = run_cli("pose --method eye-muscle --pitch -7.5 --json");
-  const auto b = run_cli("pose --method eye-muscle --pitch -7.5 --calibration '" + path.string() + "' --json");
+  const auto a = run_cli("pose --head builtin --method eye-muscle --pitch -7.5 --json");
+  const auto b = run_cli("pose --head builtin --method eye-muscle --pitch -7.5 --calibration '" + path.string() + "' --json");
   ASSERT_EQ(b.exit_code, 0) << b.err;
   EXPECT_EQ(nlohmann::json::parse(a.out)["eyes"], nlohmann::json::parse(b.out)["eyes"]);
 }
@@ -109,10 +109,10 @@ TEST(PoseCommand, SavedCalibrationGivesTheSameLidsAsOnTheFly) {
 TEST(PoseCommand, WritesThePosedHeadAndNoPartialFileOnFailure) {
   const auto out = palpebra::test::cli_scratch("posed.obj");
   std::filesystem::remove(out);
-  const auto r = run_cli("pose --pitch -20 --out '" + out.string() + "'");
+  const auto r = run_cli("pose --head builtin --pitch -20 --out '" + out.string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_GT(std::filesystem::file_size(out), 1000000u);
-  const auto bad = run_cli("pose --pitch -20 --out /nonexistent-dir/posed.obj");
+  const auto bad = run_cli("pose --head builtin --pitch -20 --out /nonexistent-dir/posed.obj");
   EXPECT_NE(bad.exit_code, 0);
   EXPECT_FALSE(std::filesystem::exists("/nonexistent-dir/posed.obj"));
 }

@@ -128,7 +128,7 @@ void expect_saved_rig_poses_like_on_the_fly(const std::string& head_args, const 
 TEST(RigCommand, BuiltinHeadExportedAsObjRigsReportsAndLoadsBack) {
   const fs::path head = cli_scratch("builtin_head.obj");
   // The built-in head at rest, written as a user's OBJ (mm).
-  const auto w = run_cli("pose --method eyeball-only --out " + shell_quoted(head));
+  const auto w = run_cli("pose --head builtin --method eyeball-only --out " + shell_quoted(head));
   ASSERT_EQ(w.exit_code, 0) << w.err;
   const fs::path rig = rig_and_check_report("builtin", shell_quoted(head));
   ASSERT_FALSE(rig.empty());

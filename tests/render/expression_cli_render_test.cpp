@@ -25,7 +25,7 @@ struct Rendered {
 
 Rendered render_with(const std::string& expression, const std::string& name, const std::string& extra = "") {
   const fs::path out = test::cli_scratch(name + "_" + std::to_string(::getpid()) + ".png");
-  const auto r = test::run_cli("render --camera face --size 320x240 " + expression + " " + extra + " --out '" +
+  const auto r = test::run_cli("render --head builtin --camera face --size 320x240 " + expression + " " + extra + " --out '" +
                                out.string() + "'");
   Rendered x;
   x.exit_code = r.exit_code;

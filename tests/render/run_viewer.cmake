@@ -1,4 +1,5 @@
-# Contract (viewer): `xvfb-run -a palpebra-viewer --frames 30 --screenshot F`
+# Contract (viewer): `xvfb-run -a palpebra-viewer --frames 30 --screenshot F`, on
+# the default head (the shipped scanned head, rigged on the fly),
 # exits 0 and writes a PNG of the window's size (1280x720 by default).
 file(REMOVE ${OUT})
 execute_process(COMMAND ${XVFB_RUN} -a -s "-screen 0 1920x1080x24" ${VIEWER} --frames 30 --screenshot ${OUT}
