@@ -146,8 +146,9 @@ TEST(GltfRoundTrip, MorphTargetsComeBackWithTheirNamesVerticesAndDeltas) {
       EXPECT_EQ(back->mesh.triangles, m.triangles);
       if (mm_node) EXPECT_EQ(back->mesh.positions, m.positions);
       ASSERT_EQ(back->targets.size(), 2u);
+      const std::vector<io::MorphTarget> wanted = two_targets();
       for (size_t k = 0; k < 2; ++k) {
-        const io::MorphTarget& want = two_targets()[k];
+        const io::MorphTarget& want = wanted[k];
         EXPECT_EQ(back->targets[k].name, want.name);
         EXPECT_EQ(back->targets[k].vertices, want.vertices);
         for (size_t i = 0; i < want.deltas.size(); ++i)

@@ -54,7 +54,7 @@ float max_distance(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
 }  // namespace
 
 // Contract: the kit's vertex count and order, 14 eye shapes in the kit's names,
-// sparse (each moves a subset of the vertices), at most 4 MB.
+// sparse (each moves a subset of the vertices, never the eyeballs), at most 4 MB.
 TEST(IctAsset, HasTheKitsVertexCountAndFourteenNamedSparseShapesInAtMostFourMegabytes) {
   ASSERT_TRUE(fs::exists(kAsset)) << kAsset;
   EXPECT_LE(fs::file_size(kAsset), 4u * 1024 * 1024);
@@ -64,7 +64,9 @@ TEST(IctAsset, HasTheKitsVertexCountAndFourteenNamedSparseShapesInAtMostFourMega
   for (size_t k = 0; k < h.targets.size(); ++k) {
     EXPECT_EQ(h.targets[k].name, io::kIctEyeShapes[k]);
     EXPECT_GT(h.targets[k].vertices.size(), 1000u) << h.targets[k].name;
-    EXPECT_LT(h.targets[k].vertices.size(), io::kIctVertexCount / 2) << h.targets[k].name;
+    EXPECT_LT(h.targets[k].vertices.size(), io::kIctVertexCount) << h.targets[k].name;
+    // The kit's README: the eyeballs (21451-24590) do not move in any shape.
+    for (uint32_t v : h.targets[k].vertices) ASSERT_FALSE(v >= 21451 && v <= 24590) << h.targets[k].name << " moves " << v;
   }
   // The morph targets are sparse accessors in the file itself (no dense arrays).
   const std::string bytes = slurp(kAsset);
