@@ -1,5 +1,5 @@
 // `palpebra demo` (issue #5's main job), without the video: demo.glb is 10 s of
-// the built-in head at the demo's 30 fps, passes the Khronos validator with 0
+// the default head (the shipped scanned head, issue #18) at the demo's 30 fps, passes the Khronos validator with 0
 // errors and 0 warnings, animates both eye nodes; demo.csv has one row per
 // frame; a second run gives the same bytes (deterministic for the fixed seed).
 #include <gtest/gtest.h>
@@ -26,7 +26,7 @@ size_t line_count(const std::string& text) {
 }
 }  // namespace
 
-TEST(DemoCommand, TenSecondsOfTheBuiltInHeadTwiceTheSameAndValid) {
+TEST(DemoCommand, TenSecondsOfTheScannedHeadTwiceTheSameAndValid) {
   const fs::path a = cli_scratch("demo_a"), b = cli_scratch("demo_b");
   fs::remove_all(a);
   fs::remove_all(b);

@@ -1,8 +1,8 @@
 // `palpebra evaluate`: the report's JSON contract (every section's keys with
 // measured values), its files (Markdown, PNG figures from the renderer and
-// gnuplot), palpebra's zero penetration, the ICT section present when
-// ../shared is and skipped (and said so) when it is not, and bad input giving an
-// error with no partial output.
+// gnuplot), palpebra's zero penetration, the ICT section always present (the
+// shipped scanned head's eye shapes, issue #18), and bad input giving an error
+// with no partial output.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -16,8 +16,6 @@ using nlohmann::json;
 namespace fs = std::filesystem;
 
 namespace {
-const fs::path kIct = fs::path(PALPEBRA_SHARED_DIR) / "assets/ict-facekit";
-
 bool is_png(const fs::path& p) {
   const std::string s = slurp(p);
   return s.size() > 1000 && s.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0;
@@ -26,8 +24,7 @@ bool is_png(const fs::path& p) {
 
 TEST(EvaluateCommand, WritesTheReportWithEveryContractKeyAndMeasuredValues) {
   const fs::path out = fs::path(PALPEBRA_BINARY_DIR) / "evaluation";
-  const bool ict = fs::exists(kIct / "generic_neutral_mesh.obj");
-  const CliRun r = run_cli("evaluate --out '" + out.string() + "'" + (ict ? " --ict '" + kIct.string() + "'" : std::string()));
+  const CliRun r = run_cli("evaluate --out '" + out.string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   for (const char* f : {"report.md", "report.json", "accuracy.md"}) EXPECT_TRUE(fs::exists(out / f)) << f;
   for (const char* f : {"figures-4-6-to-4-9.png", "aperture.png", "lid-displacement.png", "blink.png",
@@ -64,10 +61,11 @@ TEST(EvaluateCommand, WritesTheReportWithEveryContractKeyAndMeasuredValues) {
   }
   EXPECT_NE(slurp(out / "report.md").find("## 6. Expressions around the eyes"), std::string::npos);
 
-  // Scan.
+  // Scan: by default the shipped scanned head, its eye shapes from its morph targets.
   const json& scan = j["scan"];
-  ASSERT_EQ(scan["present"].get<bool>(), ict);
-  if (ict) {
+  ASSERT_TRUE(scan["present"].get<bool>());
+  EXPECT_NE(scan["path"].get<std::string>().find("ict-facekit.glb"), std::string::npos) << scan["path"];
+  {
     ASSERT_EQ(scan["shapes"].size(), 6u);
     for (const json& sh : scan["shapes"]) {
       EXPECT_GT(sh["region_vertices"].get<size_t>(), 100u);
@@ -94,8 +92,6 @@ TEST(EvaluateCommand, WritesTheReportWithEveryContractKeyAndMeasuredValues) {
         EXPECT_NE(scan["not_below_why"].get<std::string>().find(sh["shape"].get<std::string>()), std::string::npos);
       }
     }
-  } else {
-    EXPECT_FALSE(scan["skipped_because"].get<std::string>().empty());
   }
 
   // Physiology.
