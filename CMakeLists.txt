@@ -50,6 +50,7 @@ add_subdirectory(src/render)
 add_subdirectory(bench/baselines)
 # --- applications
 add_subdirectory(apps/palpebra)
+add_subdirectory(apps/make_ict_asset)
 if(TARGET palpebra_render AND PALPEBRA_BUILD_VIEWER)
   add_subdirectory(apps/viewer)
 endif()

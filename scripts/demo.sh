@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # README command 1: installs what the demo needs (Debian 12 packages), builds the
 # `palpebra` command line alone (the `demo` preset, into build/release), and runs
-# palpebra's main job: 10 s of living eyes written as demo.glb (animated glTF),
-# demo.mp4 (1280x720 video) and demo.csv (state per frame).
+# palpebra's main job on the default head (the shipped ICT-FaceKit scan): 10 s of
+# living eyes written as demo.glb (animated glTF), demo.mp4 (1280x720 video) and
+# demo.csv (state per frame).
 #   scripts/demo.sh [OUT_DIR]
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -1,6 +1,6 @@
 // palpebra-viewer: interactive view of a head whose eyes follow the mouse.
 //
-//   palpebra-viewer [--head builtin|FILE] [--units mm|cm|m] [--rig FILE] [--method M] [--split 1|2|4]
+//   palpebra-viewer [--head default|builtin|FILE] [--units mm|cm|m] [--rig FILE] [--method M] [--split 1|2|4]
 //                   [--size WxH] [--frames N --screenshot FILE]
 //
 // Mouse: left-drag orbits, right-drag pans, wheel zooms; the eyes look at the

@@ -62,7 +62,7 @@ Result<void> build_panels(App& app) {
 }
 
 Result<void> load_head(App& app, const std::string& spec, float aspect) {
-  io::HeadSource source{spec.empty() ? std::string("builtin") : spec, app.units, ""};
+  io::HeadSource source{spec.empty() ? std::string("default") : spec, app.units, ""};
   if (!app.rig.empty() && spec == app.rig_head) source.rig = app.rig;
   auto head = io::load_head(source);
   if (!head) return head.error();

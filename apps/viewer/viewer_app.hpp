@@ -40,7 +40,7 @@ struct OrbitState {
 
 struct App {
   Head head;
-  std::string head_spec = "builtin", units;
+  std::string head_spec = "default", units;
   // --rig FILE (from `palpebra rig --out`) for the --head it was given with;
   // another head loaded from the panel is rigged on the fly.
   std::string rig, rig_head;

@@ -48,7 +48,8 @@ std::optional<int> set_start_expression(App& app, const std::string& emotion_tex
 std::optional<int> parse_viewer_options(int argc, char** argv, App& app, ViewerOptions& o) {
   CLI::App cli{"palpebra-viewer: eyes and lids that follow the mouse"};
   std::string method_name = "palpebra", size = "1280x720";
-  cli.add_option("--head", app.head_spec, "builtin, or a head mesh file (OBJ/glTF)");
+  cli.add_option("--head", app.head_spec, "default (the scanned ICT-FaceKit head), builtin (the procedural head), or a head mesh file (OBJ/glTF)")
+      ->capture_default_str();
   cli.add_option("--units", app.units, "units of the head file: mm, cm or m")->check(CLI::IsMember({"mm", "cm", "m"}));
   cli.add_option("--rig", app.rig, "rig file written by `palpebra rig` for --head (default: rig the head on the fly)");
   cli.add_option("--method", method_name, "lid method: " + lid_method_list());
