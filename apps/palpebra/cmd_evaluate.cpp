@@ -2,6 +2,7 @@
 // it could not run; writes DIR/report.md, DIR/report.json, DIR/accuracy.md and
 // the figures as PNG. Everything is staged in a hidden folder and moved into
 // DIR only when the whole run succeeded (no partial output).
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -12,6 +13,7 @@
 #include "evaluation_expressions.hpp"
 #include "evaluation_report.hpp"
 #include "evaluation_sections.hpp"
+#include "evaluation_seam.hpp"
 #include "gnuplot.hpp"
 #include "palpebra/render/compose_grid.hpp"
 #include "palpebra/render/progress_bar.hpp"
@@ -74,7 +76,7 @@ int run_evaluate(const EvaluateOptions& o) {
     }
   } cleanup{stage};
 
-  const long total = 2 + 1 + long(scan_section_steps()) + 3 + 4 + 1 + 1;
+  const long total = 2 + 1 + long(scan_section_steps()) + 1 + 3 + 4 + 1 + 1;
   long done = 0;
   render::ProgressBar bar(total, "evaluate");
   const Tick tick = [&](const std::string&) { bar.update(++done); };
@@ -123,6 +125,34 @@ int run_evaluate(const EvaluateOptions& o) {
   if (!scan) return fail("scan: " + scan.error().message);
   if (!(*scan)["present"].get<bool>())
     for (size_t i = 1; i < scan_section_steps(); ++i) tick("scan skipped");
+  // The closed seam and the folds: closed_seam.<method> is the worse of the two
+  // heads (the ICT head when present), folds.<head>.<method> per head.
+  {
+    std::vector<const EyelidEngine*> engines;
+    for (const EyelidEngine& e : setup->engines) engines.push_back(&e);
+    Result<SeamAndFolds> builtin = seam_and_folds(engines);
+    if (!builtin) return fail("closed seam: " + builtin.error().message);
+    json seam = json::object(), by_head = json::object();
+    by_head["builtin"] = builtin->closed_seam;
+    report["folds"]["builtin"] = builtin->folds;
+    if ((*scan)["present"].get<bool>()) {
+      by_head["ict"] = (*scan)["closed_seam"];
+      report["folds"]["ict"] = (*scan)["folds"];
+      scan->erase("closed_seam");
+      scan->erase("folds");
+    }
+    for (const auto& [head_name, methods] : by_head.items())
+      for (const auto& [method, m] : methods.items())
+        for (const char* k : {"max_gap_mm", "max_overhang_mm", "max_standoff_mm"})
+          seam[method][k] = std::max(seam[method].contains(k) ? seam[method][k].get<double>() : 0.0, m[k].get<double>());
+    for (auto& [method, m] : seam.items()) m["by_head"] = json::object();
+    for (const auto& [head_name, methods] : by_head.items())
+      for (const auto& [method, m] : methods.items()) seam[method]["by_head"][head_name] = m;
+    report["closed_seam"] = seam;
+    report["closed_seam_definition"] = closed_seam_definition();
+    report["folds_definition"] = folds_definition();
+    tick("closed seam and folds");
+  }
   report["scan"] = std::move(*scan);
 
   PhysiologyData physiology;

@@ -10,7 +10,9 @@
 #include "palpebra/expressions/expression_text.hpp"
 #include "palpebra/expressions/face_muscles.hpp"
 #include "palpebra/io/mesh_file.hpp"
+#include "palpebra/evaluation/flipped_triangles.hpp"
 #include "palpebra/lids/lid_measurements.hpp"
+#include "palpebra/lids/seam_measurement.hpp"
 
 namespace palpebra::cli {
 
@@ -25,11 +27,18 @@ struct PoseOptions {
   bool json = false;
 };
 
-nlohmann::ordered_json eye_json(const EyeMeasurement& m) {
-  return {{"yaw_deg", m.yaw_deg},           {"pitch_deg", m.pitch_deg},
-          {"upper_lid_mm", m.upper_lid_mm}, {"lower_lid_mm", m.lower_lid_mm},
-          {"aperture_mm", m.aperture_mm},   {"fissure_width_mm", m.fissure_width_mm},
-          {"min_clearance_mm", m.min_clearance_mm}};
+nlohmann::ordered_json eye_json(const EyeMeasurement& m, const SeamMeasurement& seam) {
+  return {{"yaw_deg", m.yaw_deg},
+          {"pitch_deg", m.pitch_deg},
+          {"upper_lid_mm", m.upper_lid_mm},
+          {"lower_lid_mm", m.lower_lid_mm},
+          {"aperture_mm", m.aperture_mm},
+          {"fissure_width_mm", m.fissure_width_mm},
+          {"min_clearance_mm", m.min_clearance_mm},
+          {"margin_loop", m.margin_loop},
+          {"margin_gap_mm", {{"min", seam.gap_min_mm}, {"max", seam.gap_max_mm}}},
+          {"overhang_mm", seam.overhang_mm},
+          {"standoff_mm", seam.standoff_mm}};
 }
 
 int fail(const std::string& message) {
@@ -60,11 +69,15 @@ int run_pose(const PoseOptions& o) {
   if (o.json) {
     nlohmann::ordered_json j;
     j["method"] = lid_method_name(*method);
+    Result<std::array<SeamProbe, 2>> probes = make_seam_probes(*head);
+    if (!probes) return fail(probes.error().message);
     for (Side s : {Side::left, Side::right}) {
       const EyeRig& eye = head->rig[s];
       const EyeMeasurement m = measure_eye(head->mesh, posed, eye, state->gaze[s], clearance_vertices(head->mesh, eye));
-      j["eyes"][side_name(s)] = eye_json(m);
+      const SeamMeasurement seam = measure_seam((*probes)[size_t(s)], posed, eye, state->gaze[s]);
+      j["eyes"][side_name(s)] = eye_json(m, seam);
     }
+    j["flipped_triangles"] = count_flipped_triangles(head->mesh, posed);
     j["blink"] = state->blink[0];
     nlohmann::ordered_json ex = nlohmann::ordered_json::object();
     for (ActionUnit au : kAllActionUnits)

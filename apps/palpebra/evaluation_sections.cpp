@@ -6,6 +6,7 @@
 
 #include "palpebra/behaviour/behaviour_engine.hpp"
 #include "palpebra/evaluation/scan_fit.hpp"
+#include "evaluation_seam.hpp"
 #include "palpebra/evaluation/vertex_error.hpp"
 #include "palpebra/head/auto_rig.hpp"
 #include "palpebra/head/builtin_head.hpp"
@@ -194,7 +195,7 @@ json fit_json(const ScanFit& f, ScanShape::Kind kind, const std::vector<uint32_t
 }
 }  // namespace
 
-size_t scan_section_steps() { return 1 + std::size(kShapes) * 3; }
+size_t scan_section_steps() { return 2 + std::size(kShapes) * 3; }
 
 Result<json> scan_section(const std::filesystem::path& folder, const Tick& tick) {
   json sec;
@@ -367,6 +368,20 @@ Result<json> scan_section(const std::filesystem::path& folder, const Tick& tick)
       why += "Why (gaze shapes): see by_part for where the error lies; palpebra's shape parameters are not fitted to "
              "this scan. ";
     sec["not_below_why"] = why.substr(0, why.size() - 1);
+  }
+  // The closed seam and the folds on the ICT head (evaluation_seam.hpp), with
+  // an eyeball-only engine beside the thesis-calibrated ones.
+  {
+    Result<EyelidEngine> still = EyelidEngine::create(head, LidMethod::eyeball_only, Calibration{});
+    if (!still) return Error{"ICT head: " + still.error().message};
+    std::vector<const EyelidEngine*> engines{&*still};
+    for (LidMethod m : {LidMethod::waters_linear, LidMethod::eye_muscle, LidMethod::palpebra})
+      engines.push_back(&blink_engines.at(m));
+    Result<SeamAndFolds> sf = seam_and_folds(engines);
+    if (!sf) return Error{"ICT head: " + sf.error().message};
+    sec["closed_seam"] = std::move(sf->closed_seam);
+    sec["folds"] = std::move(sf->folds);
+    tick("scan: ICT closed seam and folds");
   }
   return sec;
 }

@@ -10,8 +10,8 @@
 namespace palpebra {
 
 MarginDisplacement margin_displacement(const Mesh& rest, const Mesh& shape, const EyeRig& eye) {
-  const MarginPoint up = margin_midpoint(rest, eye, true);
-  const MarginPoint lo = margin_midpoint(rest, eye, false);
+  const MarginPoint up = visible_margin_midpoint(rest, eye, true);
+  const MarginPoint lo = visible_margin_midpoint(rest, eye, false);
   return {double(up.at(shape.positions).y()) - double(up.at(rest.positions).y()),
           double(lo.at(shape.positions).y()) - double(lo.at(rest.positions).y())};
 }

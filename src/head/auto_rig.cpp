@@ -251,6 +251,13 @@ Result<HeadRig> auto_rig(const Mesh& input, RigReport* report) {
     if (!o) return o.error();
     rig.eyes[i].upper_margin = std::move(o->upper_margin);
     rig.eyes[i].lower_margin = std::move(o->lower_margin);
+    rig.eyes[i].visible_upper = std::move(o->visible_upper);
+    rig.eyes[i].visible_lower = std::move(o->visible_lower);
+    if (o->visible_ring > 0)
+      r.notes.push_back(std::string(side_name(rig.eyes[i].eyeball.side)) + " visible lid edge: ring " +
+                        std::to_string(o->visible_ring) +
+                        " outward from the boundary loop (the lash line, or the rim's silhouette); the measurements "
+                        "and the blink closure use it");
     r.eyes[i].margin_clearance_mm = o->mean_clearance_mm;
     r.eyes[i].lid_opening_closed_skin = o->closed_skin;
     if (o->closed_skin)

@@ -6,8 +6,8 @@
 
 namespace palpebra {
 
-MarginPoint margin_midpoint(const Mesh& rest, const EyeRig& eye, bool upper) {
-  const auto& m = upper ? eye.upper_margin : eye.lower_margin;
+namespace {
+MarginPoint midpoint_of(const Mesh& rest, const EyeRig& eye, const std::vector<uint32_t>& m, bool upper) {
   const float cx = eye.eyeball.centre.x();
   MarginPoint best;
   float best_y = upper ? -std::numeric_limits<float>::infinity() : std::numeric_limits<float>::infinity();
@@ -36,6 +36,15 @@ MarginPoint margin_midpoint(const Mesh& rest, const EyeRig& eye, bool upper) {
     best = MarginPoint{m[k], m[k], 0.f};
   }
   return best;
+}
+}  // namespace
+
+MarginPoint margin_midpoint(const Mesh& rest, const EyeRig& eye, bool upper) {
+  return midpoint_of(rest, eye, upper ? eye.upper_margin : eye.lower_margin, upper);
+}
+
+MarginPoint visible_margin_midpoint(const Mesh& rest, const EyeRig& eye, bool upper) {
+  return midpoint_of(rest, eye, eye.visible_margin(upper), upper);
 }
 
 }  // namespace palpebra

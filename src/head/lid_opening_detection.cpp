@@ -2,6 +2,7 @@
 #include "palpebra/head/lid_opening_detection.hpp"
 
 #include <algorithm>
+#include <array>
 #include <vector>
 #include <cmath>
 #include <limits>
@@ -65,19 +66,16 @@ float median(std::vector<float> v) {
 // away from the globe to form the margin face. Ring k is the outer boundary of
 // the triangles within k edges of the boundary loop. A scan whose boundary is
 // the margin itself (ICT-FaceKit) stops at ring 0.
-std::vector<uint32_t> posterior_margin_ring(const Mesh& skin, const std::vector<uint32_t>& loop, const Eyeball& eye,
-                                            const Vec3& fwd) {
-  constexpr int kMaxRings = 48;
-  auto clearance = [&](uint32_t v) { return eyeball_signed_distance(eye, fwd, skin.positions[v]); };
-  std::vector<float> c0;
-  for (uint32_t v : loop) c0.push_back(clearance(v));
-  const float base = median(c0);
+// The rings outward from a boundary loop, in order (ring k, k >= 1, is the
+// outer boundary of the triangles within k edges of the loop), up to kMaxRings
+// or until a ring breaks up (fewer than half the loop's vertices).
+std::vector<std::vector<uint32_t>> outward_rings(const Mesh& skin, const std::vector<uint32_t>& loop, int max_rings) {
   // Graph distance (in edges) from the boundary loop.
   const VertexAdjacency adj = vertex_adjacency(skin);
   std::vector<int> layer(skin.positions.size(), -1);
   std::vector<uint32_t> frontier = loop;
   for (uint32_t v : loop) layer[v] = 0;
-  for (int k = 1; k <= kMaxRings && !frontier.empty(); ++k) {
+  for (int k = 1; k <= max_rings && !frontier.empty(); ++k) {
     std::vector<uint32_t> next;
     for (uint32_t v : frontier)
       for (uint32_t w : adj.of(v))
@@ -87,8 +85,8 @@ std::vector<uint32_t> posterior_margin_ring(const Mesh& skin, const std::vector<
         }
     frontier = std::move(next);
   }
-  std::vector<uint32_t> best = loop;
-  for (int k = 1; k <= kMaxRings; ++k) {
+  std::vector<std::vector<uint32_t>> rings;
+  for (int k = 1; k <= max_rings; ++k) {
     Mesh region;
     region.positions = skin.positions;
     for (const Triangle& t : skin.triangles)
@@ -105,12 +103,107 @@ std::vector<uint32_t> posterior_margin_ring(const Mesh& skin, const std::vector<
       }
     }
     if (ring.size() < loop.size() / 2) break;
+    rings.push_back(std::move(ring));
+  }
+  return rings;
+}
+
+std::vector<uint32_t> posterior_margin_ring(const Mesh& skin, const std::vector<uint32_t>& loop, const Eyeball& eye,
+                                            const Vec3& fwd) {
+  constexpr int kMaxRings = 48;
+  auto clearance = [&](uint32_t v) { return eyeball_signed_distance(eye, fwd, skin.positions[v]); };
+  std::vector<float> c0;
+  for (uint32_t v : loop) c0.push_back(clearance(v));
+  const float base = median(c0);
+  std::vector<uint32_t> best = loop;
+  for (std::vector<uint32_t>& ring : outward_rings(skin, loop, kMaxRings)) {
     std::vector<float> c;
     for (uint32_t v : ring) c.push_back(clearance(v));
     if (median(c) > base + kOffGlobeMm) break;
     best = std::move(ring);
   }
   return best;
+}
+
+// The visible lid edge, searched over the margin loop and the rings outward
+// from it (at most kMaxVisibleRings: a few millimetres of skin). With lashes
+// near the eye (parts of kind lashes), it is the lash line: the ring whose
+// vertices lie nearest the lashes (median over the ring of the distance to the
+// nearest lash vertex). Without lashes, it is where the rim turns to face
+// forward: the ring whose outline, seen along the line of sight, encloses the
+// least area (the opening's silhouette). Returns the index: 0 is the margin
+// loop itself.
+constexpr int kMaxVisibleRings = 8;
+size_t visible_edge_ring(const Mesh& mesh, const std::vector<std::vector<uint32_t>>& rings, const Eyeball& eye,
+                         const Vec3& fwd, const Vec3& up) {
+  const float reach = std::max(eye.radius_mm, eye.profile ? eye.profile->max_radius_mm() : 0.f) + 12.f;
+  std::vector<char> lash(mesh.positions.size(), 0);
+  for (size_t f = 0; f < mesh.triangles.size(); ++f) {
+    const uint16_t p = mesh.part_of(f);
+    if (p < mesh.parts.size() && mesh.parts[p].kind == PartKind::lashes)
+      for (uint32_t v : mesh.triangles[f]) lash[v] = 1;
+  }
+  std::vector<Vec3> lashes;
+  for (uint32_t v = 0; v < mesh.positions.size(); ++v)
+    if (lash[v] && (mesh.positions[v] - eye.centre).norm() < reach) lashes.push_back(mesh.positions[v]);
+  constexpr size_t kMinLashVertices = 8;
+  std::vector<float> score(rings.size());
+  for (size_t k = 0; k < rings.size(); ++k) {
+    const std::vector<uint32_t>& ring = rings[k];
+    if (lashes.size() >= kMinLashVertices) {
+      std::vector<float> d;
+      for (uint32_t v : ring) {
+        float best = std::numeric_limits<float>::infinity();
+        for (const Vec3& q : lashes) best = std::min(best, (mesh.positions[v] - q).squaredNorm());
+        d.push_back(std::sqrt(best));
+      }
+      score[k] = median(d);
+    } else {
+      // The ring's outline projected on the plane across the line of sight
+      // (shoelace, in the ring's own order).
+      const Vec3 side = up.cross(fwd).normalized();
+      double area = 0;
+      for (size_t i = 0; i < ring.size(); ++i) {
+        const Vec3 a = mesh.positions[ring[i]] - eye.centre, b = mesh.positions[ring[(i + 1) % ring.size()]] - eye.centre;
+        area += double(a.dot(side)) * double(b.dot(up)) - double(b.dot(side)) * double(a.dot(up));
+      }
+      score[k] = float(std::abs(area) / 2);
+    }
+  }
+  // The first ring of least score: an inner ring wins a tie.
+  return size_t(std::min_element(score.begin(), score.end()) - score.begin());
+}
+
+// Splits a loop around the eye at its canthi (its extreme points along the
+// eye's horizontal axis; medial toward the other eye) into the upper and the
+// lower arc, each medial -> lateral.
+std::array<std::vector<uint32_t>, 2> split_at_canthi(const Mesh& mesh, const std::vector<uint32_t>& loop, const Eyeball& eye,
+                                                     const Vec3& medial_dir, const Vec3& up) {
+  const size_t n = loop.size();
+  size_t medial = 0, lateral = 0;
+  for (size_t k = 0; k < n; ++k) {
+    const float s = (mesh.positions[loop[k]] - eye.centre).dot(medial_dir);
+    if (s > (mesh.positions[loop[medial]] - eye.centre).dot(medial_dir)) medial = k;
+    if (s < (mesh.positions[loop[lateral]] - eye.centre).dot(medial_dir)) lateral = k;
+  }
+  // The two arcs from medial to lateral: forward along the loop and backward.
+  std::vector<uint32_t> forward, backward;
+  for (size_t k = medial;; k = (k + 1) % n) {
+    forward.push_back(loop[k]);
+    if (k == lateral) break;
+  }
+  for (size_t k = medial;; k = (k + n - 1) % n) {
+    backward.push_back(loop[k]);
+    if (k == lateral) break;
+  }
+  auto mean_up = [&](const std::vector<uint32_t>& arc) {
+    float s = 0;
+    for (uint32_t v : arc) s += (mesh.positions[v] - eye.centre).dot(up);
+    return s / float(arc.size());
+  };
+  const bool forward_is_upper = mean_up(forward) > mean_up(backward);
+  if (forward_is_upper) return {std::move(forward), std::move(backward)};
+  return {std::move(backward), std::move(forward)};
 }
 
 }  // namespace
@@ -125,6 +218,8 @@ Result<LidOpening> detect_lid_opening(const Mesh& mesh, const Eyeball& eye, cons
   // Score each loop by its mean distance from the globe; keep loops in front of
   // the centre that surround the line of sight.
   std::vector<uint32_t> best_loop;
+  const Mesh* best_skin = nullptr;
+  Mesh open;
   float best_score = std::numeric_limits<float>::infinity();
   int best = -1;
   auto search = [&](const Mesh& skin) {
@@ -145,6 +240,7 @@ Result<LidOpening> detect_lid_opening(const Mesh& mesh, const Eyeball& eye, cons
       if (clearance < best_score) {
         best_score = clearance;
         best_loop = posterior_margin_ring(skin, loop, eye, fwd);
+        best_skin = &skin;
         best = 0;
       }
     }
@@ -180,7 +276,6 @@ Result<LidOpening> detect_lid_opening(const Mesh& mesh, const Eyeball& eye, cons
       const bool set_aside = clearance < -kDeepMm || (faces_globe && clearance < -kInsideMm);
       (set_aside ? inside : rest).triangles.push_back(t);
     }
-    Mesh open;
     open.positions = mesh.positions;
     if (!rest.triangles.empty()) {
       const TrianglePieces pieces = edge_connected_pieces(rest);
@@ -217,33 +312,24 @@ Result<LidOpening> detect_lid_opening(const Mesh& mesh, const Eyeball& eye, cons
       return Error{m.str()};
     }
   }
-  const auto& loop = best_loop;
-  const size_t n = loop.size();
-  size_t medial = 0, lateral = 0;
-  for (size_t k = 0; k < n; ++k) {
-    const float s = (mesh.positions[loop[k]] - eye.centre).dot(medial_dir);
-    if (s > (mesh.positions[loop[medial]] - eye.centre).dot(medial_dir)) medial = k;
-    if (s < (mesh.positions[loop[lateral]] - eye.centre).dot(medial_dir)) lateral = k;
-  }
-  // The two arcs from medial to lateral: forward along the loop and backward.
-  std::vector<uint32_t> forward, backward;
-  for (size_t k = medial;; k = (k + 1) % n) {
-    forward.push_back(loop[k]);
-    if (k == lateral) break;
-  }
-  for (size_t k = medial;; k = (k + n - 1) % n) {
-    backward.push_back(loop[k]);
-    if (k == lateral) break;
-  }
-  auto mean_up = [&](const std::vector<uint32_t>& arc) {
-    float s = 0;
-    for (uint32_t v : arc) s += (mesh.positions[v] - eye.centre).dot(up);
-    return s / float(arc.size());
-  };
   LidOpening o;
-  const bool forward_is_upper = mean_up(forward) > mean_up(backward);
-  o.upper_margin = forward_is_upper ? forward : backward;
-  o.lower_margin = forward_is_upper ? backward : forward;
+  auto arcs = split_at_canthi(mesh, best_loop, eye, medial_dir, up);
+  o.upper_margin = std::move(arcs[0]);
+  o.lower_margin = std::move(arcs[1]);
+  // The visible edge: the margin loop or a ring outward from it.
+  {
+    std::vector<std::vector<uint32_t>> rings{best_loop};
+    for (auto& r : outward_rings(*best_skin, best_loop, kMaxVisibleRings)) rings.push_back(std::move(r));
+    const size_t k = visible_edge_ring(mesh, rings, eye, fwd, up);
+    if (k > 0) {
+      auto vis = split_at_canthi(mesh, rings[k], eye, medial_dir, up);
+      if (vis[0].size() >= 3 && vis[1].size() >= 3) {
+        o.visible_upper = std::move(vis[0]);
+        o.visible_lower = std::move(vis[1]);
+        o.visible_ring = int(k);
+      }
+    }
+  }
   o.mean_clearance_mm = best_score;
   o.closed_skin = closed;
   if (o.upper_margin.size() < 3 || o.lower_margin.size() < 3)

@@ -93,6 +93,10 @@ Result<void> write_rig_json(const std::filesystem::path& path, const HeadRig& ri
     je["upper_margin"] = e.upper_margin;
     je["lower_margin"] = e.lower_margin;
     if (!e.upper_crease.empty()) je["upper_crease"] = e.upper_crease;
+    if (e.has_visible_margin()) {
+      je["visible_upper"] = e.visible_upper;
+      je["visible_lower"] = e.visible_lower;
+    }
     je["attached"] = json::array();
     for (auto [v, m] : e.attached) je["attached"].push_back({v, m});
     j["eyes"][side_name(e.eyeball.side)] = je;
@@ -167,6 +171,15 @@ Result<HeadRig> parse_rig_json(std::string_view text, const std::string& name, c
         throw Failure(r.at(base + ".upper_margin") + "expected at least 3 vertices on each margin");
       if (e.upper_margin.front() != e.lower_margin.front() || e.upper_margin.back() != e.lower_margin.back())
         throw Failure(r.at(base + ".lower_margin") + "the margins must start at the same medial canthus and end at the same lateral canthus");
+      e.visible_upper = r.indices(je.value("visible_upper", json()), base + ".visible_upper", false);
+      e.visible_lower = r.indices(je.value("visible_lower", json()), base + ".visible_lower", false);
+      if (!e.visible_upper.empty() || !e.visible_lower.empty()) {
+        if (e.visible_upper.size() < 3 || e.visible_lower.size() < 3)
+          throw Failure(r.at(base + ".visible_upper") + "expected at least 3 vertices on each visible edge row (or neither row)");
+        if (e.visible_upper.front() != e.visible_lower.front() || e.visible_upper.back() != e.visible_lower.back())
+          throw Failure(r.at(base + ".visible_lower") +
+                        "the visible edge rows must start at the same medial canthus and end at the same lateral canthus");
+      }
       const json& att = je.value("attached", json::array());
       if (!att.is_array()) throw Failure(r.at(base + ".attached") + "expected an array of [vertex, margin_vertex] pairs");
       for (size_t i = 0; i < att.size(); ++i) {

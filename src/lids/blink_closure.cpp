@@ -47,7 +47,7 @@ constexpr float kCornerEaseMm = 4.0f;
 // brow hardly moves in a blink.
 constexpr float kClosureBandShare = 0.6f;
 float corner_ease(const LidRegions& R, size_t i) {
-  const float s = smooth01(R.distance_mm[i] / kCornerEaseMm);
+  const float s = smooth01(R.edge_distance_mm[i] / kCornerEaseMm);
   return (1 - s) + s * canthal_taper(R.canthal[i]);
 }
 
@@ -60,7 +60,7 @@ void nasal_shift_weights(EyeLids& lids) {
   lids.nasal_taper.resize(n);
   for (size_t i = 0; i < n; ++i) {
     const float share = R.upper_share[i];
-    lids.nasal_reach[i] = (1 - share) + share * band_falloff(R.distance_mm[i] / kUpperNasalReachMm);
+    lids.nasal_reach[i] = (1 - share) + share * band_falloff(R.edge_distance_mm[i] / kUpperNasalReachMm);
     lids.nasal_taper[i] = canthal_taper(R.canthal[i]);
   }
 }
@@ -91,7 +91,7 @@ Result<void> closure_weights_sphincter(const Mesh& rest, const EyeRig& rig, EyeL
   if (const std::string e = validate_sphincter_muscle(s); !e.empty()) return Error{"orbicularis placement: " + e};
   // Scale so every margin vertex but the canthi has weight >= 1.
   double f_ref = std::numeric_limits<double>::infinity();
-  for (const auto* m : {&rig.upper_margin, &rig.lower_margin})
+  for (const auto* m : {&rig.upper_margin, &rig.lower_margin, &rig.visible_margin(true), &rig.visible_margin(false)})
     for (size_t i = 1; i + 1 < m->size(); ++i) f_ref = std::min(f_ref, s.weight(rest.positions[(*m)[i]]));
   if (!(f_ref > 1e-6))
     return Error{"orbicularis placement: the sphincter does not cover the whole lid margin (weight 0 on a margin vertex)"};

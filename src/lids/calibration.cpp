@@ -51,7 +51,7 @@ struct Solver {
     const detail::EyeLids& L = data.eyes[eye];
     if (L.unit_upper.empty()) return fallback;
     const auto& unit = upper ? L.unit_upper : L.unit_lower;
-    const MarginPoint mp = margin_midpoint(head.mesh, head.rig.eyes[eye], upper);
+    const MarginPoint mp = visible_margin_midpoint(head.mesh, head.rig.eyes[eye], upper);
     const auto& vs = L.regions.vertices;
     auto unit_of = [&](uint32_t v) -> Vec3 {
       auto it = std::lower_bound(vs.begin(), vs.end(), v);

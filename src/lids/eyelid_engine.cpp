@@ -58,6 +58,9 @@ void keep_only_moving(EyeLids& L) {
   keep_entries(R.rest_clearance_mm, keep);
   keep_entries(R.on_upper, keep);
   keep_entries(R.on_lower, keep);
+  keep_entries(R.edge_distance_mm, keep);
+  keep_entries(R.edge_upper, keep);
+  keep_entries(R.edge_lower, keep);
   keep_entries(L.rest_local, keep);
   keep_entries(L.lift_weight, keep);
   keep_entries(L.turn_weight, keep);
@@ -89,16 +92,21 @@ Result<EngineData> EngineData::build(const Head& head, LidMethod method) {
     const LidRegions& R = L.regions;
     L.rest_local.reserve(R.vertices.size());
     for (uint32_t v : R.vertices) L.rest_local.push_back(R.frame.to_local(rest.positions[v]));
-    // Margin slots for the closure stage.
-    const size_t nm = rig.upper_margin.size() + rig.lower_margin.size();
+    // Margin slots for the closure stage: the visible lid edge (the lash
+    // line), which is what must meet; on a scan whose skin runs on behind it
+    // into the socket, closing the boundary loop instead would push the
+    // visible lid past the lower one.
+    const std::vector<uint32_t>& vis_up = rig.visible_margin(true);
+    const std::vector<uint32_t>& vis_lo = rig.visible_margin(false);
+    const size_t nm = vis_up.size() + vis_lo.size();
     if (nm > EyeLids::kMaxMarginVertices)
       return Error{std::string("rig, ") + side_name(Side(e)) + " eye: the margins have " + std::to_string(nm) +
                    " vertices; at most " + std::to_string(EyeLids::kMaxMarginVertices) + " are supported"};
-    L.margin_vertices = rig.upper_margin;
-    L.margin_vertices.insert(L.margin_vertices.end(), rig.lower_margin.begin(), rig.lower_margin.end());
+    L.margin_vertices = vis_up;
+    L.margin_vertices.insert(L.margin_vertices.end(), vis_lo.begin(), vis_lo.end());
     auto slot_of = [&](uint32_t v, bool upper) -> uint16_t {
-      const size_t begin = upper ? 0 : rig.upper_margin.size();
-      const size_t end = upper ? rig.upper_margin.size() : nm;
+      const size_t begin = upper ? 0 : vis_up.size();
+      const size_t end = upper ? vis_up.size() : nm;
       for (size_t j = begin; j < end; ++j)
         if (L.margin_vertices[j] == v) return uint16_t(j);
       return uint16_t(begin);
@@ -106,8 +114,8 @@ Result<EngineData> EngineData::build(const Head& head, LidMethod method) {
     L.upper_slot.resize(R.vertices.size());
     L.lower_slot.resize(R.vertices.size());
     for (size_t i = 0; i < R.vertices.size(); ++i) {
-      L.upper_slot[i] = {slot_of(R.on_upper[i].a, true), slot_of(R.on_upper[i].b, true), R.on_upper[i].t};
-      L.lower_slot[i] = {slot_of(R.on_lower[i].a, false), slot_of(R.on_lower[i].b, false), R.on_lower[i].t};
+      L.upper_slot[i] = {slot_of(R.edge_upper[i].a, true), slot_of(R.edge_upper[i].b, true), R.edge_upper[i].t};
+      L.lower_slot[i] = {slot_of(R.edge_lower[i].a, false), slot_of(R.edge_lower[i].b, false), R.edge_lower[i].t};
     }
     Result<void> ok;
     switch (method) {

@@ -30,8 +30,9 @@ EyeMeasurement measure_eye(const Mesh& rest, const Mesh& posed, const EyeRig& ey
   EyeMeasurement m;
   m.yaw_deg = applied.yaw_deg;
   m.pitch_deg = applied.pitch_deg;
-  const MarginPoint up = margin_midpoint(rest, eye, true);
-  const MarginPoint lo = margin_midpoint(rest, eye, false);
+  const MarginPoint up = visible_margin_midpoint(rest, eye, true);
+  const MarginPoint lo = visible_margin_midpoint(rest, eye, false);
+  m.margin_loop = eye.visible_margin_loop();
   const Vec3 up_rest = up.at(rest.positions), up_now = up.at(posed.positions);
   const Vec3 lo_rest = lo.at(rest.positions), lo_now = lo.at(posed.positions);
   m.upper_lid_mm = double(up_now.y()) - double(up_rest.y());

@@ -117,8 +117,8 @@ Result<std::array<LidRegions, 2>> build_lid_regions(const Head& head, const LidR
   }
   const VertexAdjacency adj = vertex_adjacency(skin);
 
-  std::array<std::vector<float>, 2> du, dl;
-  std::array<MarginCurve, 2> up_curve, lo_curve;
+  std::array<std::vector<float>, 2> du, dl, eu, el;
+  std::array<MarginCurve, 2> up_curve, lo_curve, up_edge, lo_edge;
   std::array<LidRegions, 2> out;
   for (int e = 0; e < 2; ++e) {
     const EyeRig& rig = head.rig.eyes[e];
@@ -147,9 +147,18 @@ Result<std::array<LidRegions, 2>> build_lid_regions(const Head& head, const LidR
     auto ucoord = [&, mx = med.x(), lx = lat.x()](const Vec3& p) {
       return std::clamp((R.frame.to_local(p).x() - mx) / (lx - mx), 0.f, 1.f);
     };
-    for (int which = 0; which < 2; ++which) {
-      const auto& m = which == 0 ? rig.upper_margin : rig.lower_margin;
-      MarginCurve& c = which == 0 ? up_curve[e] : lo_curve[e];
+    if (rig.has_visible_margin()) {
+      for (const auto* m : {&rig.visible_upper, &rig.visible_lower})
+        for (uint32_t v : *m)
+          if (v >= nv || !is_skin[v]) return fail("visible edge vertex " + std::to_string(v) + " is not on a skin triangle");
+      eu[e] = geodesic_distance(skin, rig.visible_upper, opt.reach_mm);
+      el[e] = geodesic_distance(skin, rig.visible_lower, opt.reach_mm);
+      smooth_distance(adj, rig.visible_upper, eu[e]);
+      smooth_distance(adj, rig.visible_lower, el[e]);
+    }
+    for (int which = 0; which < 4; ++which) {
+      const auto& m = which == 0 ? rig.upper_margin : which == 1 ? rig.lower_margin : rig.visible_margin(which == 2);
+      MarginCurve& c = which == 0 ? up_curve[e] : which == 1 ? lo_curve[e] : which == 2 ? up_edge[e] : lo_edge[e];
       std::vector<size_t> order(m.size());
       std::iota(order.begin(), order.end(), size_t(0));
       std::vector<float> uu(m.size());
@@ -224,6 +233,10 @@ Result<std::array<LidRegions, 2>> build_lid_regions(const Head& head, const LidR
     R.rest_clearance_mm.push_back(clearance);
     R.on_upper.push_back(up_curve[owner].at(u));
     R.on_lower.push_back(lo_curve[owner].at(u));
+    R.edge_distance_mm.push_back(eu[owner].empty() ? R.distance_mm.back()
+                                                   : (up ? eu[owner][v] : el[owner][v]));
+    R.edge_upper.push_back(up_edge[owner].at(u));
+    R.edge_lower.push_back(lo_edge[owner].at(u));
   }
   for (int e = 0; e < 2; ++e)
     if (out[e].vertices.empty())

@@ -27,6 +27,33 @@ TEST(PoseCommand, JsonHasTheDocumentedShapeForEveryMethod) {
   }
 }
 
+// Contract (issue #17): per eye margin_gap_mm {"min", "max"}, overhang_mm,
+// standoff_mm and margin_loop ("visible" or "boundary"); at top level
+// flipped_triangles. Open at rest: the gap is the open fissure, nothing hangs
+// below the seam or stands off, nothing is flipped; closed, the gap is near 0.
+TEST(PoseCommand, JsonHasTheSeamAndFoldFields) {
+  const auto open = run_cli("pose --json");
+  ASSERT_EQ(open.exit_code, 0) << open.err;
+  const auto o = nlohmann::json::parse(open.out);
+  ASSERT_TRUE(o["flipped_triangles"].is_number_integer());
+  EXPECT_EQ(o["flipped_triangles"].get<int>(), 0);
+  for (const char* eye : {"left", "right"}) {
+    const auto& e = o["eyes"][eye];
+    ASSERT_TRUE(e["margin_gap_mm"]["min"].is_number()) << eye;
+    ASSERT_TRUE(e["margin_gap_mm"]["max"].is_number()) << eye;
+    EXPECT_GT(e["margin_gap_mm"]["min"].get<double>(), 0.0) << eye;
+    EXPECT_EQ(e["overhang_mm"].get<double>(), 0.0) << eye;
+    EXPECT_NEAR(e["standoff_mm"].get<double>(), 0.0, 1e-5) << eye;
+    const std::string loop = e["margin_loop"].get<std::string>();
+    EXPECT_TRUE(loop == "visible" || loop == "boundary") << loop;
+  }
+  const auto closed = run_cli("pose --blink 1 --json");
+  ASSERT_EQ(closed.exit_code, 0) << closed.err;
+  const auto c = nlohmann::json::parse(closed.out);
+  EXPECT_LE(c["eyes"]["left"]["margin_gap_mm"]["max"].get<double>(), 0.3);
+  EXPECT_GE(c["eyes"]["left"]["margin_gap_mm"]["min"].get<double>(), -0.3);
+}
+
 // pose --json says where the brow muscles were placed (brow_line.hpp): on the
 // built-in head every landmark is found on the skin (not the formula), from the
 // canthi, mirrored left/right, the medial head nearer the midline than the

@@ -42,7 +42,8 @@
 namespace palpebra {
 
 // Vertical displacement (mm, + up) of one eye's upper and lower margin
-// midpoints from `rest` to `shape` (margin_midpoint, as measure_eye measures).
+// midpoints on the visible edge from `rest` to `shape` (visible_margin_midpoint,
+// as measure_eye measures).
 struct MarginDisplacement {
   double upper_mm = 0;
   double lower_mm = 0;

@@ -28,9 +28,25 @@ struct EyeRig {
   // Optional ground truth from a generator: the vertices of the upper-lid crease
   // row, ordered medial to lateral (empty when unknown).
   std::vector<uint32_t> upper_crease;
+  // The visible lid edge, when it is not the margin rows above: the lash line
+  // (where the lashes root, or, on a head without lashes, where the rim turns
+  // to face forward), medial canthus ... lateral canthus, both rows sharing
+  // their canthi. A scan whose skin runs on past that edge, over the margin's
+  // face and into the socket (ICT-FaceKit), has its boundary loop behind it;
+  // the measurements and the blink closure use this edge. Empty: the margin
+  // rows are the visible edge (the built-in head).
+  std::vector<uint32_t> visible_upper, visible_lower;
 
   uint32_t medial_canthus() const { return upper_margin.front(); }
   uint32_t lateral_canthus() const { return upper_margin.back(); }
+  bool has_visible_margin() const { return visible_upper.size() >= 3 && visible_lower.size() >= 3; }
+  // The visible edge's row: visible_upper / visible_lower, or the margin row.
+  const std::vector<uint32_t>& visible_margin(bool upper) const {
+    if (has_visible_margin()) return upper ? visible_upper : visible_lower;
+    return upper ? upper_margin : lower_margin;
+  }
+  // "visible" when the visible edge is a loop of its own, else "boundary".
+  const char* visible_margin_loop() const { return has_visible_margin() ? "visible" : "boundary"; }
 };
 
 struct HeadRig {
@@ -58,5 +74,8 @@ struct MarginPoint {
 // (x = eye centre x): the point the thesis tracks (the lid margin at the pupil's
 // vertical line). Found on the rest mesh, then followed through deformation.
 MarginPoint margin_midpoint(const Mesh& rest, const EyeRig& eye, bool upper);
+// The same on the visible edge (EyeRig::visible_margin): what the measurements
+// and the calibration track.
+MarginPoint visible_margin_midpoint(const Mesh& rest, const EyeRig& eye, bool upper);
 
 }  // namespace palpebra

@@ -8,6 +8,16 @@
 // loop's extreme points along the eye's horizontal axis (medial = toward the
 // other eye); the two arcs between them are the upper and lower margins.
 //
+// The visible lid edge is searched on the margin loop and up to 8 rings outward
+// from it (ring k: the outer boundary of the skin within k edges of the loop).
+// With lashes near the eye (parts of kind lashes) it is the lash line: the ring
+// nearest the lashes (median distance to the nearest lash vertex). Without,
+// it is where the rim turns to face forward: the ring whose outline, seen
+// along the line of sight, encloses the least area. ICT-FaceKit: ring 4, where
+// the lashes root, 2.3 mm below the boundary loop at the upper lid's middle
+// (rest aperture 11.2 mm between the lash lines, 13.4 mm between the loop's
+// arcs).
+//
 // When no skin boundary loop surrounds the eye (the face is closed there: a
 // socket cupped inside the globe behind the lids, or a filled opening), the
 // skin inside the globe is set aside: triangles whose centroid is more than
@@ -41,6 +51,12 @@ struct LidOpening {
   std::vector<uint32_t> lower_margin;  // medial canthus ... lateral canthus
   float mean_clearance_mm = 0;         // mean distance of the loop from the globe surface
   bool closed_skin = false;            // found by the closed-skin fallback (less certain)
+  // The visible lid edge when it is a ring outward from the margin loop (see
+  // above), medial canthus ... lateral canthus; empty when the margin loop is
+  // the visible edge. visible_ring: which ring (edges out from the loop), 0
+  // when none.
+  std::vector<uint32_t> visible_upper, visible_lower;
+  int visible_ring = 0;
 };
 
 // Finds the lid opening of `eye` (the other eye gives the medial direction).

@@ -66,6 +66,11 @@ struct LidRegions {
   std::vector<float> rest_clearance_mm;
   std::vector<MarginLerp> on_upper;   // the upper margin at this vertex's u
   std::vector<MarginLerp> on_lower;   // the lower margin at this vertex's u
+  // The visible lid edge (EyeRig::visible_margin): the geodesic distance to
+  // the own side's edge, and each edge at this vertex's u. Where the rig's
+  // margins are the visible edge these equal distance_mm, on_upper, on_lower.
+  std::vector<float> edge_distance_mm;
+  std::vector<MarginLerp> edge_upper, edge_lower;
   float upper_region_mm = 0, lower_region_mm = 0, upper_band_mm = 0, lower_band_mm = 0;
   float medial_sign = 1;  // sign of the medial canthus's local x (the nasal direction along the eye's x)
 };
