@@ -69,6 +69,8 @@ void scan_md(std::ostringstream& s, const json& sc) {
       s << " " << num(j["rms_mm"], 3) << " / " << num(j["max_mm"], 2);
       if (std::string(m) != "eyeball-only") {
         if (sh["kind"] == "blink") s << " (w " << num(j["blink"], 2) << ")";
+        else if (sh["kind"] == "action_unit") s << " (" << j["action_unit"].get<std::string>() << " " << num(j["intensity"], 2) << ")";
+        else if (sh["kind"] == "horizontal_gaze") s << " (yaw " << num(j["yaw_deg"], 1, true) << "°" << (j["gaze_from"].get<std::string>().rfind("none", 0) == 0 ? "‡" : "") << ")";
         else s << " (θ " << num(j["gaze_deg"], 1, true) << "°" << (j["gaze_from"].get<std::string>().rfind("person", 0) == 0 ? "†" : "") << ")";
       }
       s << " |";
@@ -76,7 +78,8 @@ void scan_md(std::ostringstream& s, const json& sc) {
     s << "\n";
   }
   s << "\n(†) the error of this method does not depend on θ (its lids move by k·field whatever the eye's rotation), so "
-       "θ is the person-scaled angle.\n\n";
+       "θ is the person-scaled angle. (‡) the error of this method does not depend on the yaw (its lids do not follow "
+       "horizontal gaze). AU7 / AU5: the intensity of least error for eyeSquint / eyeWide.\n\n";
   const json& nb = sc["palpebra_not_below_thesis_methods"];
   if (nb.empty()) {
     s << "**palpebra's RMS error is below both thesis methods' on every scanned shape.**\n\n";
@@ -90,7 +93,7 @@ void scan_md(std::ostringstream& s, const json& sc) {
   s << "At one common gaze for every method (the person-scaled angle), RMS (mm):\n\n"
     << "| shape | θ | waters-linear | eye-muscle | palpebra |\n|---|---|---|---|---|\n";
   for (const json& sh : sc["shapes"]) {
-    if (sh["kind"] == "blink") continue;
+    if (sh["kind"] != "gaze") continue;
     const json& m = sh["methods"];
     s << "| " << sh["shape"].get<std::string>() << " | " << num(m["palpebra"]["person_scaled_gaze_deg"], 1, true) << "° | "
       << num(m["waters-linear"]["rms_at_person_scaled_gaze_mm"], 3) << " | " << num(m["eye-muscle"]["rms_at_person_scaled_gaze_mm"], 3)
@@ -146,6 +149,28 @@ void penetration_md(std::ostringstream& s, const json& p) {
   s << "\n![penetration heat map](penetration-heatmap.png)\n\nHeat map: " << p["worst_method"].get<std::string>()
     << ", the method with the deepest penetration.\n\n";
 }
+void seam_md(std::ostringstream& s, const json& r) {
+  if (!r.contains("closed_seam")) return;
+  s << "## 5b. Closed seam and folds\n\n**Closed seam:** " << r["closed_seam_definition"].get<std::string>()
+    << ". Targets: gap ≤ 0.3 mm, overhang ≤ 0.5 mm, standoff ≤ 1.0 mm.\n\n"
+    << "| method | head | max gap (mm) | max overhang (mm) | max standoff (mm) |\n|---|---|---|---|---|\n";
+  for (const char* m : kMethods) {
+    if (!r["closed_seam"].contains(m)) continue;
+    for (const auto& [head, v] : r["closed_seam"][m]["by_head"].items())
+      s << "| " << m << " | " << head << " | " << num(v["max_gap_mm"], 3) << " | " << num(v["max_overhang_mm"], 3) << " | "
+        << num(v["max_standoff_mm"], 3) << " |\n";
+  }
+  s << "\n**Folds:** " << r["folds_definition"].get<std::string>() << ". Target: 0.\n\n"
+    << "| method | head | flipped triangles | poses | worst pose |\n|---|---|---|---|---|\n";
+  for (const auto& [head, methods] : r["folds"].items())
+    for (const char* m : kMethods) {
+      if (!methods.contains(m)) continue;
+      const json& v = methods[m];
+      s << "| " << m << " | " << head << " | " << v["flipped_triangles"].get<size_t>() << " | " << v["poses"].get<size_t>()
+        << " | " << v["worst_pose"].get<std::string>() << " (" << v["worst_pose_flipped"].get<size_t>() << ") |\n";
+    }
+  s << "\n";
+}
 }  // namespace
 
 std::string report_markdown(const json& r) {
@@ -161,6 +186,7 @@ std::string report_markdown(const json& r) {
   scan_md(s, r["scan"]);
   physiology_md(s, r["physiology"]);
   penetration_md(s, r["penetration"]);
+  seam_md(s, r);
   if (r.contains("expressions")) expressions_md(s, r["expressions"]);
   return s.str();
 }
@@ -172,9 +198,9 @@ std::string accuracy_markdown(const json& r, const std::string& figure) {
        "This section is generated from that report by `scripts/update-readme-accuracy.sh`.\n\n";
   const json& sc = r["scan"];
   if (sc["present"].get<bool>()) {
-    s << "**Against a scanned head** (ICT-FaceKit eyeLookUp/eyeLookDown/eyeBlink, auto-rigged; RMS per-vertex error "
-         "over the lid region, mm, mean over the 6 shapes):\n\n| eyeball-only | waters-linear | eye-muscle | palpebra |\n"
-         "|---|---|---|---|\n|";
+    s << "**Against a scanned head** (ICT-FaceKit's " << sc["shapes"].size()
+      << " eye shapes, auto-rigged; RMS per-vertex error over the lid region, mm, mean over the shapes):\n\n"
+         "| eyeball-only | waters-linear | eye-muscle | palpebra |\n|---|---|---|---|\n|";
     for (const char* m : kMethods) {
       double sum = 0;
       for (const json& sh : sc["shapes"]) sum += sh["methods"][m]["rms_mm"].get<double>();

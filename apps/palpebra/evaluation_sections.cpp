@@ -124,13 +124,30 @@ namespace {
 struct ScanShape {
   const char* name;
   Side eye;
-  enum Kind { up, down, blink } kind;
+  enum Kind { up, down, in, out, squint, wide, blink } kind;
 };
+// ICT-FaceKit's 14 eye shapes.
 constexpr ScanShape kShapes[] = {
-    {"eyeLookUp_L", Side::left, ScanShape::up},     {"eyeLookUp_R", Side::right, ScanShape::up},
-    {"eyeLookDown_L", Side::left, ScanShape::down}, {"eyeLookDown_R", Side::right, ScanShape::down},
-    {"eyeBlink_L", Side::left, ScanShape::blink},   {"eyeBlink_R", Side::right, ScanShape::blink},
+    {"eyeLookUp_L", Side::left, ScanShape::up},       {"eyeLookUp_R", Side::right, ScanShape::up},
+    {"eyeLookDown_L", Side::left, ScanShape::down},   {"eyeLookDown_R", Side::right, ScanShape::down},
+    {"eyeLookIn_L", Side::left, ScanShape::in},       {"eyeLookIn_R", Side::right, ScanShape::in},
+    {"eyeLookOut_L", Side::left, ScanShape::out},     {"eyeLookOut_R", Side::right, ScanShape::out},
+    {"eyeSquint_L", Side::left, ScanShape::squint},   {"eyeSquint_R", Side::right, ScanShape::squint},
+    {"eyeWide_L", Side::left, ScanShape::wide},       {"eyeWide_R", Side::right, ScanShape::wide},
+    {"eyeBlink_L", Side::left, ScanShape::blink},     {"eyeBlink_R", Side::right, ScanShape::blink},
 };
+const char* kind_name(ScanShape::Kind k) {
+  switch (k) {
+    case ScanShape::up:
+    case ScanShape::down: return "gaze";
+    case ScanShape::in:
+    case ScanShape::out: return "horizontal_gaze";
+    case ScanShape::squint:
+    case ScanShape::wide: return "action_unit";
+    case ScanShape::blink: return "blink";
+  }
+  return "gaze";
+}
 constexpr double kRegionThresholdMm = 0.1;
 
 // The kit's geometry pieces (vertex index ranges from its README), for the
@@ -181,6 +198,15 @@ json fit_json(const ScanFit& f, ScanShape::Kind kind, const std::vector<uint32_t
     j["blink"] = r3(f.blink);
     j["blink_of_least_rms"] = r3(f.blink_min_rms);
     j["rms_at_blink_of_least_rms_mm"] = r3(f.rms_at_blink_min_rms_mm);
+  } else if (kind == ScanShape::squint || kind == ScanShape::wide) {
+    j["gaze_deg"] = 0.0;
+    j["action_unit"] = kind == ScanShape::squint ? "AU7" : "AU5";
+    j["intensity"] = r3(f.intensity);
+  } else if (kind == ScanShape::in || kind == ScanShape::out) {
+    j["gaze_deg"] = 0.0;  // vertical
+    j["yaw_deg"] = r2(f.gaze_deg);
+    j["gaze_from"] = f.gaze_from_error ? "minimum RMS error" : "none (error does not depend on yaw)";
+    j["rms_spread_over_gaze_mm"] = r3(f.rms_spread_mm);
   } else {
     j["gaze_deg"] = r2(f.gaze_deg);
     j["gaze_from"] = f.gaze_from_error ? "minimum RMS error" : "person-scaled (error does not depend on gaze)";
@@ -247,7 +273,7 @@ Result<json> scan_section(const std::filesystem::path& folder, const Tick& tick)
   json shapes = json::array();
   json not_better = json::array();
   std::vector<std::string> why_lines;
-  bool blink_not_better = false, gaze_not_better = false;
+  bool blink_not_better = false, gaze_not_better = false, other_not_better = false;
   std::vector<std::string> common_gaze_lines;
   double lash_swing_mm = 0;  // the scan's largest lash displacement on those blink shapes
   std::vector<uint32_t> eyeball_vertices;
@@ -264,7 +290,7 @@ Result<json> scan_section(const std::filesystem::path& folder, const Tick& tick)
     json js;
     js["shape"] = sh.name;
     js["eye"] = side_name(sh.eye);
-    js["kind"] = sh.kind == ScanShape::blink ? "blink" : "gaze";
+    js["kind"] = kind_name(sh.kind);
     js["region_vertices"] = region.size();
     const MarginDisplacement md = margin_displacement(head.mesh, *scan, head.rig[sh.eye]);
     js["scan_upper_mm"] = r3(md.upper_mm);
@@ -274,8 +300,17 @@ Result<json> scan_section(const std::filesystem::path& folder, const Tick& tick)
     std::map<LidMethod, double> rms;
     for (LidMethod m : {LidMethod::waters_linear, LidMethod::eye_muscle, LidMethod::palpebra}) {
       ScanFit fit;
+      // The nasal direction is the eye's medial side: toward -X for the left
+      // eye (+X is the head's left), so looking in is yaw < 0 there.
+      const double nasal = sh.eye == Side::left ? -1.0 : 1.0;
       if (sh.kind == ScanShape::blink) {
         fit = fit_scan_blink(blink_engines.at(m), sh.eye, *scan, region);
+      } else if (sh.kind == ScanShape::in || sh.kind == ScanShape::out) {
+        const double sign = sh.kind == ScanShape::in ? nasal : -nasal;
+        fit = fit_scan_yaw(blink_engines.at(m), sh.eye, *scan, region, sign > 0 ? 0.0 : -40.0, sign > 0 ? 40.0 : 0.0);
+      } else if (sh.kind == ScanShape::squint || sh.kind == ScanShape::wide) {
+        fit = fit_scan_action_unit(blink_engines.at(m), sh.eye,
+                                   sh.kind == ScanShape::squint ? ActionUnit::au7 : ActionUnit::au5, *scan, region);
       } else {
         ScanFitOptions o;
         if (sh.kind == ScanShape::up) o.gaze_min_deg = 2.5, o.gaze_max_deg = 40;
@@ -293,7 +328,7 @@ Result<json> scan_section(const std::filesystem::path& folder, const Tick& tick)
                                                                                         : LidMethod::eye_muscle;
     const bool better = rms[LidMethod::palpebra] < rms[best];
     js["palpebra_below_thesis_methods"] = better;
-    if (sh.kind != ScanShape::blink) {
+    if (sh.kind == ScanShape::up || sh.kind == ScanShape::down) {
       const auto at_person = [&](LidMethod m) { return methods[lid_method_name(m)]["rms_at_person_scaled_gaze_mm"].get<double>(); };
       const bool common = at_person(LidMethod::palpebra) < std::min(at_person(LidMethod::waters_linear), at_person(LidMethod::eye_muscle));
       js["palpebra_below_thesis_methods_at_person_scaled_gaze"] = common;
@@ -333,7 +368,8 @@ Result<json> scan_section(const std::filesystem::path& folder, const Tick& tick)
         blink_not_better = true;
         lash_swing_mm = std::max(lash_swing_mm, methods["eyeball-only"]["by_part"]["eyelashes"]["max_mm"].get<double>());
       }
-      else gaze_not_better = true;
+      else if (sh.kind == ScanShape::up || sh.kind == ScanShape::down) gaze_not_better = true;
+      else other_not_better = true;
     }
     shapes.push_back(js);
   }
@@ -367,6 +403,9 @@ Result<json> scan_section(const std::filesystem::path& folder, const Tick& tick)
     if (gaze_not_better)
       why += "Why (gaze shapes): see by_part for where the error lies; palpebra's shape parameters are not fitted to "
              "this scan. ";
+    if (other_not_better)
+      why += "Why (horizontal gaze, squint, wide): the thesis calibration and the action units' fields are the same "
+             "for every method at gaze 0; palpebra's lids follow 0.2 of the yaw, the thesis methods' none; see by_part. ";
     sec["not_below_why"] = why.substr(0, why.size() - 1);
   }
   // The closed seam and the folds on the ICT head (evaluation_seam.hpp), with

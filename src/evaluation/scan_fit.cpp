@@ -4,6 +4,7 @@
 #include "palpebra/evaluation/scan_fit.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <sstream>
 
@@ -219,6 +220,109 @@ ScanFit fit_scan_blink(const EyelidEngine& engine, Side eye, const Mesh& scan, c
   fit.error = vertex_error(work, scan, region);
   fit.distances_mm = vertex_distances(work, scan, region);
   fit.gaze_from_error = false;
+  return fit;
+}
+
+namespace {
+// Golden-section search for the least of f on [a, b] (to `tol`), the ends
+// included; every evaluation is appended to `curve`.
+template <class F>
+double least_on(F f, double a, double b, double tol, std::vector<std::array<double, 2>>& curve) {
+  auto eval = [&](double x) {
+    const double v = f(x);
+    curve.push_back({x, v});
+    return v;
+  };
+  const double g = 0.5 * (std::sqrt(5.0) - 1);
+  double c = b - g * (b - a), d = a + g * (b - a), fc = eval(c), fd = eval(d);
+  while (b - a > tol) {
+    if (fc < fd) b = d, d = c, fd = fc, c = b - g * (b - a), fc = eval(c);
+    else a = c, c = d, fc = fd, d = a + g * (b - a), fd = eval(d);
+  }
+  double best = fc < fd ? c : d;
+  double least = std::min(fc, fd);
+  for (const auto& p : curve)
+    if (p[1] < least) least = p[1], best = p[0];
+  return best;
+}
+
+void finish_fit(ScanFit& fit, const Mesh& work, const Mesh& scan, const std::vector<uint32_t>& region, const Head& head,
+                const EyeRig& rig) {
+  fit.method_lids = margin_displacement(head.mesh, work, rig);
+  fit.error = vertex_error(work, scan, region);
+  fit.distances_mm = vertex_distances(work, scan, region);
+  std::sort(fit.rms_curve.begin(), fit.rms_curve.end());
+}
+}  // namespace
+
+ScanFit fit_scan_yaw(const EyelidEngine& engine, Side eye, const Mesh& scan, const std::vector<uint32_t>& region,
+                     double yaw_min_deg, double yaw_max_deg) {
+  const Head& head = engine.head();
+  const EyeRig& rig = head.rig[eye];
+  ScanFit fit;
+  fit.method = engine.method();
+  fit.eye = eye;
+  fit.scan = margin_displacement(head.mesh, scan, rig);
+  Mesh work = head.mesh;
+  auto pose_at = [&](double yaw) {
+    LidState s;
+    s.gaze[eye] = EyeAngles{yaw, 0};
+    work.positions = head.mesh.positions;
+    if (work.normals.size() == work.positions.size()) work.normals = head.mesh.normals;
+    engine.pose(s, work);
+  };
+  auto rms_at = [&](double yaw) {
+    pose_at(yaw);
+    return vertex_error(work, scan, region).rms_mm;
+  };
+  constexpr double kStep = 2.5, kTol = 0.05;
+  size_t best = 0;
+  std::vector<double> grid;
+  double lo = 1e300, hi = -1e300;
+  for (double y = yaw_min_deg; y <= yaw_max_deg + 1e-9; y += kStep) grid.push_back(y);
+  for (size_t i = 0; i < grid.size(); ++i) {
+    fit.rms_curve.push_back({grid[i], rms_at(grid[i])});
+    lo = std::min(lo, fit.rms_curve.back()[1]);
+    hi = std::max(hi, fit.rms_curve.back()[1]);
+    if (fit.rms_curve[i][1] < fit.rms_curve[best][1]) best = i;
+  }
+  fit.rms_spread_mm = hi - lo;
+  constexpr double kFlatMm = 0.002;
+  double yaw = grid[best];
+  fit.gaze_from_error = fit.rms_spread_mm >= kFlatMm;
+  if (fit.gaze_from_error)
+    yaw = least_on(rms_at, grid[best > 0 ? best - 1 : 0], grid[std::min(best + 1, grid.size() - 1)], kTol, fit.rms_curve);
+  fit.gaze_deg = yaw;
+  pose_at(yaw);
+  finish_fit(fit, work, scan, region, head, rig);
+  return fit;
+}
+
+ScanFit fit_scan_action_unit(const EyelidEngine& engine, Side eye, ActionUnit au, const Mesh& scan,
+                             const std::vector<uint32_t>& region) {
+  const Head& head = engine.head();
+  const EyeRig& rig = head.rig[eye];
+  ScanFit fit;
+  fit.method = engine.method();
+  fit.eye = eye;
+  fit.scan = margin_displacement(head.mesh, scan, rig);
+  Mesh work = head.mesh;
+  auto pose_at = [&](double v) {
+    LidState s;
+    s.expression.at(au, eye) = v;
+    work.positions = head.mesh.positions;
+    if (work.normals.size() == work.positions.size()) work.normals = head.mesh.normals;
+    engine.pose(s, work);
+  };
+  auto rms_at = [&](double v) {
+    pose_at(v);
+    return vertex_error(work, scan, region).rms_mm;
+  };
+  fit.rms_curve.push_back({0.0, rms_at(0.0)});
+  fit.rms_curve.push_back({1.0, rms_at(1.0)});
+  fit.intensity = least_on(rms_at, 0.0, 1.0, 1e-3, fit.rms_curve);
+  pose_at(fit.intensity);
+  finish_fit(fit, work, scan, region, head, rig);
   return fit;
 }
 

@@ -5,6 +5,8 @@
 // error with no partial output.
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -68,7 +70,18 @@ TEST(EvaluateCommand, WritesTheReportWithEveryContractKeyAndMeasuredValues) {
   const json& scan = j["scan"];
   ASSERT_EQ(scan["present"].get<bool>(), ict);
   if (ict) {
-    ASSERT_EQ(scan["shapes"].size(), 6u);
+    // All 14 of the kit's eye shapes (issue #17), each with the per-part error.
+    ASSERT_EQ(scan["shapes"].size(), 14u);
+    std::set<std::string> names;
+    for (const json& sh : scan["shapes"]) names.insert(sh["shape"].get<std::string>());
+    for (const char* base : {"eyeBlink", "eyeLookUp", "eyeLookDown", "eyeLookIn", "eyeLookOut", "eyeSquint", "eyeWide"})
+      for (const char* side : {"_L", "_R"}) EXPECT_EQ(names.count(std::string(base) + side), 1u) << base << side;
+    for (const json& sh : scan["shapes"])
+      for (const char* m : {"eyeball-only", "waters-linear", "eye-muscle", "palpebra"})
+        for (const char* part : {"face", "eyelashes", "eye_socket_and_tear_meshes"}) {
+          EXPECT_TRUE(sh["methods"][m]["by_part"][part]["rms_mm"].is_number()) << sh["shape"] << " " << m << " " << part;
+          EXPECT_TRUE(sh["methods"][m]["by_part"][part]["max_mm"].is_number()) << sh["shape"] << " " << m << " " << part;
+        }
     for (const json& sh : scan["shapes"]) {
       EXPECT_GT(sh["region_vertices"].get<size_t>(), 100u);
       for (const char* m : {"eyeball-only", "waters-linear", "eye-muscle", "palpebra"}) {
@@ -78,7 +91,12 @@ TEST(EvaluateCommand, WritesTheReportWithEveryContractKeyAndMeasuredValues) {
         if (std::string(m) != "eyeball-only") {
           EXPECT_TRUE(mj["gaze_deg"].is_number());
           // Every method moves toward the scan: below the do-nothing baseline.
-          EXPECT_LT(mj["rms_mm"].get<double>(), sh["methods"]["eyeball-only"]["rms_mm"].get<double>());
+          // (Horizontal gaze: the thesis methods' lids do not follow the yaw,
+          // so they may only equal it.)
+          if (sh["kind"] == "horizontal_gaze")
+            EXPECT_LE(mj["rms_mm"].get<double>(), sh["methods"]["eyeball-only"]["rms_mm"].get<double>() + 1e-9);
+          else
+            EXPECT_LT(mj["rms_mm"].get<double>(), sh["methods"]["eyeball-only"]["rms_mm"].get<double>());
         }
       }
       // The same comparison at one common gaze (person-scaled): reported, and explained where palpebra is not below.
@@ -96,6 +114,23 @@ TEST(EvaluateCommand, WritesTheReportWithEveryContractKeyAndMeasuredValues) {
     }
   } else {
     EXPECT_FALSE(scan["skipped_because"].get<std::string>().empty());
+  }
+
+  // Closed seam and folds (issue #17's contract): closed_seam.<method> with
+  // max_gap_mm, max_overhang_mm, max_standoff_mm; folds.<head>.<method> the
+  // flipped-triangle count over the 867-pose grid plus the six emotions.
+  for (const char* m : {"eyeball-only", "waters-linear", "eye-muscle", "palpebra"}) {
+    for (const char* k : {"max_gap_mm", "max_overhang_mm", "max_standoff_mm"}) {
+      ASSERT_TRUE(j["closed_seam"][m][k].is_number()) << m << " " << k;
+      EXPECT_GE(j["closed_seam"][m][k].get<double>(), 0.0) << m << " " << k;
+    }
+    for (const char* head : {"builtin", "ict"}) {
+      if (std::string(head) == "ict" && !ict) continue;
+      ASSERT_TRUE(j["folds"][head][m]["flipped_triangles"].is_number_integer()) << head << " " << m;
+      const size_t emotions = j["folds"][head][m]["emotions"].get<size_t>();
+      EXPECT_EQ(j["folds"][head][m]["poses"].get<size_t>(), 867u + emotions) << head << " " << m;
+      if (std::string(head) == "builtin") EXPECT_EQ(emotions, 6u) << m;
+    }
   }
 
   // Physiology.

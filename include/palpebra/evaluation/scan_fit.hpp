@@ -25,6 +25,17 @@
 // error is taken there. For reference, the closure of least RMS error is
 // found too (golden section).
 //
+// Horizontal gaze shapes (eyeLookIn, eyeLookOut). The thesis calibration is
+// kept (it gives k = 0 at pitch 0), the shape's eye is posed at (yaw, 0), and
+// the yaw of least RMS error is found: a 2.5° grid over [yaw_min, yaw_max],
+// then golden-section search in the best grid cell. A method whose lids do not
+// follow the yaw has a flat curve (gaze_from_error false; θ is then the grid's
+// first point of least error, and says nothing).
+//
+// Action-unit shapes (eyeSquint: AU7, eyeWide: AU5). At gaze 0 the intensity
+// in [0, 1] of that action unit on the shape's eye, of least RMS error (golden
+// section, and the ends).
+//
 // The eyeball-only baseline does not move the lids, so its error is the shape
 // itself: scan_baseline().
 #pragma once
@@ -34,6 +45,7 @@
 
 #include "palpebra/error.hpp"
 #include "palpebra/evaluation/vertex_error.hpp"
+#include "palpebra/expressions/action_unit.hpp"
 #include "palpebra/head/head_rig.hpp"
 #include "palpebra/lids/calibration.hpp"
 #include "palpebra/lids/eyelid_engine.hpp"
@@ -70,6 +82,7 @@ struct ScanFit {
   double gaze_deg = 0;            // the vertical gaze found (0 for blink shapes)
   bool gaze_from_error = false;   // true: θ minimises the error; false: error flat in θ, θ person-scaled
   double blink = 0;               // the closure found (blink shapes)
+  double intensity = 0;           // the action unit's intensity found (action-unit shapes)
   // Blink shapes, for reference: the closure that minimises the RMS error
   // (golden section on [0, 1]) and that RMS; the fit itself is the midpoint match.
   double blink_min_rms = 0;
@@ -93,6 +106,14 @@ Result<ScanFit> fit_scan_gaze(const Head& head, LidMethod method, Side eye, cons
 
 // Fits the closure of `engine`'s method to blink shape `scan` of `eye` at gaze 0.
 ScanFit fit_scan_blink(const EyelidEngine& engine, Side eye, const Mesh& scan, const std::vector<uint32_t>& region);
+
+// Fits the yaw of `engine`'s pose to horizontal gaze shape `scan` of `eye`.
+ScanFit fit_scan_yaw(const EyelidEngine& engine, Side eye, const Mesh& scan, const std::vector<uint32_t>& region,
+                     double yaw_min_deg, double yaw_max_deg);
+
+// Fits the intensity of `au` on `eye` (gaze 0) to action-unit shape `scan`.
+ScanFit fit_scan_action_unit(const EyelidEngine& engine, Side eye, ActionUnit au, const Mesh& scan,
+                             const std::vector<uint32_t>& region);
 
 // The eyeball-only baseline: the lids at rest against the scan.
 ScanFit scan_baseline(const Head& head, Side eye, const Mesh& scan, const std::vector<uint32_t>& region);
