@@ -59,7 +59,7 @@ void nasal_shift_weights(EyeLids& lids) {
   lids.nasal_reach.resize(n);
   lids.nasal_taper.resize(n);
   for (size_t i = 0; i < n; ++i) {
-    const float share = R.upper_share[i];
+    const float share = R.edge_share[i];
     lids.nasal_reach[i] = (1 - share) + share * band_falloff(R.edge_distance_mm[i] / kUpperNasalReachMm);
     lids.nasal_taper[i] = canthal_taper(R.canthal[i]);
   }
@@ -128,8 +128,9 @@ void apply_blink_closure(const EyeLids& lids, double blink, Mesh& out) {
     const auto& sl = lids.lower_slot[i];
     // The margins meet at M = L + λ·(U − L); this lid's margin point travels to
     // M. Where the two lids' skin meets beyond the canthi, the two targets are
-    // blended by the vertex's upper_share so the closure stays continuous.
-    const float share = R.upper_share[i];
+    // blended by the vertex's share of the upper lid (edge_share: by its distances
+    // to the two visible edges) so the closure stays continuous.
+    const float share = R.edge_share[i];
     const double gap = std::max(0.0, at(mphi, su) - at(mphi, sl));
     const double dphi = (lam - share) * gap;
     const double ddx = at(mx, su) - at(mx, sl), ddr = at(mr, su) - at(mr, sl);

@@ -61,6 +61,7 @@ void keep_only_moving(EyeLids& L) {
   keep_entries(R.edge_distance_mm, keep);
   keep_entries(R.edge_upper, keep);
   keep_entries(R.edge_lower, keep);
+  keep_entries(R.edge_share, keep);
   keep_entries(L.rest_local, keep);
   keep_entries(L.lift_weight, keep);
   keep_entries(L.turn_weight, keep);

@@ -60,7 +60,7 @@ struct LidKernelData {
   std::vector<float> ux, uy, uz, vx, vy, vz;
   // Closure: weight, the margin slots at the vertex's canthal coordinate, and
   // the nasal shift's constant medial_sign · reach · taper · kLowerLidNasalMm.
-  std::vector<float> closure, nasal;
+  std::vector<float> closure, nasal, closure_share;  // closure_share: the visible edges' upper_share (edge_share)
   std::vector<int32_t> ua, ub, la, lb;
   std::vector<float> ut, lt;
   // Contact: weight and the clearance to keep.

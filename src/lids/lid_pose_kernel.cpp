@@ -121,7 +121,7 @@ void margins_after_gaze(const LidKernelData& K, LidMethod method, const GazeDriv
   alignas(64) float dphi[kChunk], dx[kChunk], dr[kChunk], bw[kChunk];
   {
     // The margin targets (gathers from the small margin arrays).
-    const float *share = K.share.data() + b, *w = K.closure.data() + b;
+    const float *share = K.closure_share.data() + b, *w = K.closure.data() + b;
     const int32_t *ua = K.ua.data() + b, *ub = K.ub.data() + b, *la = K.la.data() + b, *lb = K.lb.data() + b;
     const float *ut = K.ut.data() + b, *lt = K.lt.data() + b;
     for (size_t i = 0; i < n; ++i) {
@@ -271,6 +271,7 @@ void build_lid_kernel(const Mesh& rest, LidMethod method, EyeLids& L) {
     K.vx = local(L.unit_lower, R.frame.x), K.vy = local(L.unit_lower, R.frame.y), K.vz = local(L.unit_lower, R.frame.z);
   }
   K.closure = per([&](size_t i) { return L.closure_weight[i]; });
+  K.closure_share = per([&](size_t i) { return R.edge_share[i]; });
   K.nasal = per([&](size_t i) {
     return L.nasal_reach[i] > 0 ? R.medial_sign * L.nasal_reach[i] * L.nasal_taper[i] * float(kLowerLidNasalMm) : 0.f;
   });

@@ -119,6 +119,7 @@ Result<std::array<LidRegions, 2>> build_lid_regions(const Head& head, const LidR
 
   std::array<std::vector<float>, 2> du, dl, eu, el;
   std::array<MarginCurve, 2> up_curve, lo_curve, up_edge, lo_edge;
+  std::array<std::array<float, 2>, 2> edge_x{};  // the visible canthi's x (eye frame), per eye
   std::array<LidRegions, 2> out;
   for (int e = 0; e < 2; ++e) {
     const EyeRig& rig = head.rig.eyes[e];
@@ -147,6 +148,16 @@ Result<std::array<LidRegions, 2>> build_lid_regions(const Head& head, const LidR
     auto ucoord = [&, mx = med.x(), lx = lat.x()](const Vec3& p) {
       return std::clamp((R.frame.to_local(p).x() - mx) / (lx - mx), 0.f, 1.f);
     };
+    // The visible edge's rows are looked up by their own canthal coordinate
+    // (between the visible canthi, which may lie beyond the boundary loop's).
+    const float emx = R.frame.to_local(mesh.positions[rig.visible_margin(true).front()]).x();
+    const float elx = R.frame.to_local(mesh.positions[rig.visible_margin(true).back()]).x();
+    if (rig.has_visible_margin() && std::abs(elx - emx) < 1.0f)
+      return fail("the visible edge's canthi are less than 1 mm apart along the eye's horizontal axis");
+    edge_x[e] = {emx, elx};
+    auto ecoord = [&, emx, elx](const Vec3& p) {
+      return std::clamp((R.frame.to_local(p).x() - emx) / (elx - emx), 0.f, 1.f);
+    };
     if (rig.has_visible_margin()) {
       for (const auto* m : {&rig.visible_upper, &rig.visible_lower})
         for (uint32_t v : *m)
@@ -162,7 +173,7 @@ Result<std::array<LidRegions, 2>> build_lid_regions(const Head& head, const LidR
       std::vector<size_t> order(m.size());
       std::iota(order.begin(), order.end(), size_t(0));
       std::vector<float> uu(m.size());
-      for (size_t i = 0; i < m.size(); ++i) uu[i] = ucoord(mesh.positions[m[i]]);
+      for (size_t i = 0; i < m.size(); ++i) uu[i] = which < 2 ? ucoord(mesh.positions[m[i]]) : ecoord(mesh.positions[m[i]]);
       std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return uu[a] < uu[b]; });
       for (size_t i : order) {
         c.v.push_back(m[i]);
@@ -235,8 +246,22 @@ Result<std::array<LidRegions, 2>> build_lid_regions(const Head& head, const LidR
     R.on_lower.push_back(lo_curve[owner].at(u));
     R.edge_distance_mm.push_back(eu[owner].empty() ? R.distance_mm.back()
                                                    : (up ? eu[owner][v] : el[owner][v]));
-    R.edge_upper.push_back(up_edge[owner].at(u));
-    R.edge_lower.push_back(lo_edge[owner].at(u));
+    const float ue = std::clamp((R.frame.to_local(mesh.positions[v]).x() - edge_x[owner][0]) /
+                                    (edge_x[owner][1] - edge_x[owner][0]),
+                                0.f, 1.f);
+    R.edge_upper.push_back(up_edge[owner].at(ue));
+    R.edge_lower.push_back(lo_edge[owner].at(ue));
+    if (eu[owner].empty()) {
+      R.edge_share.push_back(R.upper_share.back());
+    } else {
+      const float a = eu[owner][v], b = el[owner][v];
+      float share = a <= b ? 1.f : 0.f;
+      if (std::isfinite(a) && std::isfinite(b) && a + b > 0) {
+        const float t = std::clamp((b / (a + b) - 0.25f) / 0.5f, 0.f, 1.f);
+        share = t * t * (3 - 2 * t);
+      }
+      R.edge_share.push_back(share);
+    }
   }
   for (int e = 0; e < 2; ++e)
     if (out[e].vertices.empty())

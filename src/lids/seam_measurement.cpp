@@ -14,11 +14,12 @@ namespace {
 // xq: the lowest and the highest crossing. False when the row does not span xq.
 struct Crossing {
   float y_min, y_max, phi_min, phi_max;
+  float r_at_y_max;  // distance from the centre of the highest crossing
 };
 bool crossing(const std::vector<Vec3>& row, float xq, Crossing& c) {
   bool found = false;
   c = {std::numeric_limits<float>::infinity(), -std::numeric_limits<float>::infinity(),
-       std::numeric_limits<float>::infinity(), -std::numeric_limits<float>::infinity()};
+       std::numeric_limits<float>::infinity(), -std::numeric_limits<float>::infinity(), 0.f};
   for (size_t i = 0; i + 1 < row.size(); ++i) {
     const Vec3 &a = row[i], &b = row[i + 1];
     const float da = a.x() - xq, db = b.x() - xq;
@@ -26,6 +27,7 @@ bool crossing(const std::vector<Vec3>& row, float xq, Crossing& c) {
     const float t = da == db ? 0.f : da / (da - db);
     const Vec3 p = (1 - t) * a + t * b;
     const float phi = std::atan2(p.y(), p.z());
+    if (p.y() > c.y_max) c.r_at_y_max = p.norm();
     c.y_min = std::min(c.y_min, p.y()), c.y_max = std::max(c.y_max, p.y());
     c.phi_min = std::min(c.phi_min, phi), c.phi_max = std::max(c.phi_max, phi);
     found = true;
@@ -59,10 +61,14 @@ Result<std::array<SeamProbe, 2>> make_seam_probes(const Head& head) {
       const float u = (R.frame.to_local(head.mesh.positions[v]).x() - xm) / (xl - xm);
       if (!(u > 0 && u < 1) || !std::isfinite(R.distance_mm[i])) continue;
       const bool upper = R.upper[i] != 0;
+      // In front of the eye's centre (elevation atan2(y, z) is continuous there).
+      if (!(R.frame.to_local(head.mesh.positions[v]).z() > 0)) continue;
       if (upper && R.band[i] < 1) P.upper_skin.push_back(v);
       if (R.band[i] <= 0) {
         P.lid.push_back(v);
-        P.lid_rest_clearance_mm.push_back(globe.signed_distance(head.mesh.positions[v] - rig.eyeball.centre));
+        // Skin the head puts inside the globe at rest stands off from the surface.
+        P.lid_rest_clearance_mm.push_back(
+            std::max(0.f, globe.signed_distance(head.mesh.positions[v] - rig.eyeball.centre)));
       }
     }
   }
@@ -88,13 +94,15 @@ SeamMeasurement measure_seam(const SeamProbe& P, const Mesh& posed, const EyeRig
     ++m.gap_samples;
   }
   if (m.gap_samples == 0) m.gap_min_mm = m.gap_max_mm = 0;
-  // Overhang: upper-lid skin below the lower of the two edges' elevations.
+  // Overhang: upper-lid skin in front of the lower lid's edge (at least as far
+  // from the centre) below that edge's elevation.
   for (uint32_t v : P.upper_skin) {
     const Vec3 l = F.to_local(posed.positions[v]);
     if ((l.x() - xm) * (l.x() - xl) >= 0) continue;  // beyond a canthus now
     Crossing cu, cl;
     if (!crossing(up, l.x(), cu) || !crossing(lo, l.x(), cl)) continue;
-    const float seam = std::min(cu.phi_min, cl.phi_max);
+    if (l.norm() < cl.r_at_y_max) continue;  // behind the lower lid's visible edge: hidden
+    const float seam = cl.phi_max;  // the lower lid's edge: where the seam is when closed
     const float phi = std::atan2(l.y(), l.z());
     if (phi < seam) m.overhang_mm = std::max(m.overhang_mm, double(l.norm() * (seam - phi)));
   }

@@ -71,6 +71,7 @@ struct LidRegions {
   // margins are the visible edge these equal distance_mm, on_upper, on_lower.
   std::vector<float> edge_distance_mm;
   std::vector<MarginLerp> edge_upper, edge_lower;
+  std::vector<float> edge_share;  // upper_share from the distances to the two visible edges
   float upper_region_mm = 0, lower_region_mm = 0, upper_band_mm = 0, lower_band_mm = 0;
   float medial_sign = 1;  // sign of the medial canthus's local x (the nasal direction along the eye's x)
 };

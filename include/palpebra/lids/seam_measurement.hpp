@@ -11,14 +11,18 @@
 //   - overhang: how far upper-lid skin hangs below the seam, along the globe:
 //     for each upper-lid skin vertex between the canthi, r·(φ_seam − φ) when
 //     positive, with φ = atan2(y, z) its elevation about the eye's horizontal
-//     axis, r its distance from the centre, and φ_seam the lower of the two
-//     edges' elevations at the vertex's x. 0 when the eye is open. (Every
-//     upper-lid skin vertex counts, the hidden posterior ones too: a
-//     conservative reading of "in front of the lower lid".)
+//     axis, r its distance from the centre, and φ_seam the lower edge's
+//     elevation at the vertex's x (the seam, once closed), counting the vertices in front of
+//     the lower lid: at least as far from the centre as the lower edge there
+//     (the upper lid's posterior margin, hidden behind the lower lid, does not
+//     count). 0 when the eye is open.
 //   - standoff: how far the lid skin stands off the globe beyond its rest
 //     thickness: the largest increase, from rest, of a lid vertex's radial
 //     clearance over the globe turned to the gaze (eyeball_surface), over the
-//     lid (tarsal) regions of both lids between the canthi. 0 at rest.
+//     lid (tarsal) regions of both lids between the canthi; skin the head puts
+//     inside the globe at rest counts from the surface (clearance 0). 0 at rest.
+// The overhang and standoff count vertices in front of the eye's centre (z > 0
+// at rest).
 // Pure computation; the probe (which vertices, their rest values) is built
 // once per head.
 #pragma once
