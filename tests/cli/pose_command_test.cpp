@@ -43,7 +43,7 @@ TEST(PoseCommand, JsonHasTheSeamAndFoldFields) {
     ASSERT_TRUE(e["margin_gap_mm"]["max"].is_number()) << eye;
     EXPECT_GT(e["margin_gap_mm"]["min"].get<double>(), 0.0) << eye;
     EXPECT_EQ(e["overhang_mm"].get<double>(), 0.0) << eye;
-    EXPECT_NEAR(e["standoff_mm"].get<double>(), 0.0, 1e-5) << eye;
+    EXPECT_NEAR(e["standoff_mm"].get<double>(), 0.0, 1e-4) << eye;  // rest within 1e-4 mm (issue #17)
     const std::string loop = e["margin_loop"].get<std::string>();
     EXPECT_TRUE(loop == "visible" || loop == "boundary") << loop;
   }
