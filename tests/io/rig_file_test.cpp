@@ -114,6 +114,38 @@ TEST(RigFile, MalformedProfileIsAnErrorNamingTheField) {
   expect_error(j, "eyes.left.globe_profile_mm[64]: expected a number in [1");
 }
 
+// Contract (docs/rig-file.md): the optional visible lid edge rows read back
+// as written; given, both rows need at least 3 vertices and must share their
+// canthi, else the error names the field.
+TEST(RigFile, VisibleEdgeRowsRoundTripAndBadRowsNameTheField) {
+  test::TempDir dir("rig_file_visible_edge");
+  const auto path = dir.path / "vis.rig.json";
+  ASSERT_TRUE(io::write_rig_json(path, auto_rigged(), builtin().mesh).ok());
+  nlohmann::json good = read_json(path);
+  const nlohmann::json up = good["eyes"]["left"]["upper_margin"], lo = good["eyes"]["left"]["lower_margin"];
+  good["eyes"]["left"]["visible_upper"] = up;
+  good["eyes"]["left"]["visible_lower"] = lo;
+  write_json(path, good);
+  auto r = io::read_rig_json(path, builtin().mesh);
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  EXPECT_TRUE(r->eyes[0].has_visible_margin());
+  EXPECT_EQ(r->eyes[0].visible_upper, r->eyes[0].upper_margin);
+  EXPECT_FALSE(r->eyes[1].has_visible_margin());
+  EXPECT_STREQ(r->eyes[1].visible_margin_loop(), "boundary");
+  auto expect_error = [&](nlohmann::json j, const std::string& want) {
+    write_json(path, j);
+    auto bad = io::read_rig_json(path, builtin().mesh);
+    ASSERT_FALSE(bad.ok()) << want;
+    EXPECT_NE(bad.error().message.find(want), std::string::npos) << bad.error().message;
+  };
+  nlohmann::json j = good;
+  j["eyes"]["left"].erase("visible_lower");
+  expect_error(j, "eyes.left.visible_upper: expected at least 3 vertices on each visible edge row");
+  j = good;
+  j["eyes"]["left"]["visible_lower"].erase(0);
+  expect_error(j, "eyes.left.visible_lower: the visible edge rows must start at the same medial canthus");
+}
+
 // Contract: write then read gives the same vertex lists and eyeballs.
 TEST(RigFile, WrittenRigReadsBackTheSame) {
   test::TempDir dir("rig_file_round_trip");
