@@ -31,8 +31,11 @@ Result<void> setup_waters_linear(const Mesh& rest, const EyeRig& rig, EyeLids& l
   const LidRegions& R = lids.regions;
   const EyeFrame& F = R.frame;
   const float r = lids.eyeball.radius_mm;
-  const Vec3 up_mid = margin_midpoint(rest, rig, true).at(rest.positions);
-  const Vec3 lo_mid = margin_midpoint(rest, rig, false).at(rest.positions);
+  // V2, the thesis's lid margin midpoint: on the visible lid edge (the lash
+  // line), the margin the thesis measures; on ICT-FaceKit the skin's boundary
+  // loop lies 2.3 mm behind it, in the socket.
+  const Vec3 up_mid = visible_margin_midpoint(rest, rig, true).at(rest.positions);
+  const Vec3 lo_mid = visible_margin_midpoint(rest, rig, false).at(rest.positions);
   const Vec3 med = rest.positions[rig.medial_canthus()], lat = rest.positions[rig.lateral_canthus()];
   auto place = [&](LinearMuscle& m, const Vec3& v1, const Vec3& v2, const Vec3& other) -> Result<void> {
     m.attachment = v1;
