@@ -1,6 +1,7 @@
 // The bad-input corpus (tests/data/bad-inputs/MANIFEST.tsv): every hostile or
 // broken file gives a clear error naming the file and the place, a non-zero exit,
-// and no output file.
+// and no output file. In the short form (tests/short_mode.hpp) every third case
+// runs, so each kind of loader is still exercised.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -8,6 +9,7 @@
 #include <sstream>
 
 #include "cli_support.hpp"
+#include "short_mode.hpp"
 #include "palpebra/head/builtin_head.hpp"
 #include "palpebra/io/mesh_file.hpp"
 #include "palpebra/io/rig_file.hpp"
@@ -46,7 +48,9 @@ TEST(BadInputCorpus, EveryCaseGivesItsErrorANonZeroExitAndNoOutput) {
   const auto cases = manifest();
   ASSERT_GE(cases.size(), 20u);
   int n = 0;
+  size_t index = 0;
   for (const Case& c : cases) {
+    if (palpebra::test::short_mode() && index++ % 3 != 0) continue;
     const fs::path input = fs::path(PALPEBRA_TEST_DATA_DIR) / "bad-inputs" / c.input;
     const fs::path out = cli_scratch("corpus_out_" + std::to_string(n++) + ".out");
     fs::remove(out);

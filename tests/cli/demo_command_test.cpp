@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "cli_support.hpp"
+#include "short_mode.hpp"
 #include "palpebra/io/gltf_animation.hpp"
 
 using palpebra::test::cli_scratch;
@@ -27,11 +28,13 @@ size_t line_count(const std::string& text) {
 }  // namespace
 
 TEST(DemoCommand, TenSecondsOfTheScannedHeadTwiceTheSameAndValid) {
+  // 30 fps; 10 fps in the short form (tests/short_mode.hpp): the same ten seconds.
+  const size_t fps = palpebra::test::short_mode() ? 10 : 30, frames = 10 * fps + 1;
   const fs::path a = cli_scratch("demo_a"), b = cli_scratch("demo_b");
   fs::remove_all(a);
   fs::remove_all(b);
   for (const fs::path& dir : {a, b}) {
-    const auto r = run_cli("demo --out '" + dir.string() + "' --no-video");
+    const auto r = run_cli("demo --out '" + dir.string() + "' --no-video --fps " + std::to_string(fps));
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_NE(r.out.find("wrote " + (dir / "demo.glb").string()), std::string::npos) << r.out;
     EXPECT_FALSE(fs::exists(dir / "demo.mp4")) << "--no-video";
@@ -40,20 +43,20 @@ TEST(DemoCommand, TenSecondsOfTheScannedHeadTwiceTheSameAndValid) {
   const std::string glb = slurp(a / "demo.glb"), csv = slurp(a / "demo.csv");
   EXPECT_EQ(glb, slurp(b / "demo.glb"));
   EXPECT_EQ(csv, slurp(b / "demo.csv"));
-  // 10 s at 30 fps: frames 0..300, keyed at n/30.
+  // 10 s at fps: frames 0..10 fps, keyed at n/fps.
   auto anim = palpebra::io::read_animated_gltf(a / "demo.glb");
   ASSERT_TRUE(anim.ok()) << anim.error().message;
-  EXPECT_EQ(anim->frame_count, 301u);
+  EXPECT_EQ(anim->frame_count, frames);
   EXPECT_NEAR(anim->duration_s, 10.0, 1e-5);
-  ASSERT_EQ(anim->times_s.size(), 301u);
-  EXPECT_NEAR(anim->times_s[150], 5.0, 1e-5);
-  EXPECT_EQ(line_count(csv), 302u);  // header + one row per frame
+  ASSERT_EQ(anim->times_s.size(), frames);
+  EXPECT_NEAR(anim->times_s[5 * fps], 5.0, 1e-5);
+  EXPECT_EQ(line_count(csv), frames + 1);  // header + one row per frame
   EXPECT_EQ(csv.rfind("t_s,left_yaw_deg,", 0), 0u);
   EXPECT_NE(csv.find("\n10.000000,"), std::string::npos) << "the last row is at 10 s";
   // Both eye nodes are animated: the scripted look around turns each eye by
   // tens of degrees (its line of sight spans > 20 degrees of yaw).
   for (size_t e = 0; e < 2; ++e) {
-    ASSERT_EQ(anim->eye_rotations[e].size(), 301u) << e;
+    ASSERT_EQ(anim->eye_rotations[e].size(), frames) << e;
     double lo = 1e9, hi = -1e9;
     for (const auto& q : anim->eye_rotations[e]) {
       const palpebra::Vec3 g = q * palpebra::Vec3::UnitZ();
