@@ -116,8 +116,8 @@ std::string summary(const HeadOptions& h, const Mesh& mesh, const HeadRig& rig, 
     std::snprintf(buf, sizeof buf,
                   "      globe surface: measured profile, corneal apex %.2f mm, %.2f-%.2f mm from the centre, "
                   "up to %.2f mm off axisymmetric\n"
-                  "      skin inside the globe at rest: %zu vertices, deepest %.2f mm (the palpebra method puts it on "
-                  "the globe)\n",
+                  "      skin inside the globe at rest: %zu vertices, deepest %.2f mm (every method keeps it at its "
+                  "rest depth; clearance and penetration are measured from there)\n",
                   re.globe_apex_mm, re.globe_min_radius_mm, re.globe_max_radius_mm, re.globe_azimuthal_spread_mm, inside,
                   -deepest);
     s << buf;

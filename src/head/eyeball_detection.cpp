@@ -36,7 +36,8 @@ struct Piece {
 };
 
 // A near-whole sphere: radius in range, RMS residual below kShellRms of it,
-// and wrapping around its centre (short mean unit direction).
+// and wrapping around its centre (short mean unit direction), or a front cap
+// (a sphere cut at or behind its equator, front_cap_reach).
 bool is_geometric_shell(const std::vector<Vec3>& points, const SphereFit& f) {
   if (!f.ok || !std::isfinite(f.radius) || f.radius < kMinRadiusMm || f.radius > kMaxRadiusMm) return false;
   if (!(f.rms_residual < kShellRms * f.radius)) return false;
@@ -47,7 +48,7 @@ bool is_geometric_shell(const std::vector<Vec3>& points, const SphereFit& f) {
     if (len > 0) mean += d / len;
   }
   mean /= static_cast<float>(points.size());
-  return mean.norm() < kMaxMeanDirection;
+  return mean.norm() < kMaxMeanDirection || front_cap_reach(points, f.centre) >= kFrontCapReach;
 }
 
 // A piece in the front of a globe that is round about its own axis through the
@@ -155,7 +156,65 @@ Result<void> check_not_welded(const Mesh& mesh, const Components& comps, const s
   return Error{m.str()};
 }
 
+// The centre and radius of a shell that does not reach far behind its centre
+// (a front cap cut less than kCapBackFitReach from the axis): a fit to its
+// vertices more than kCapBandAngle from the line of sight, the band about the
+// equator clear of the cornea's bulge, when that band is well spread (it
+// reaches kFrontCapReach); else the whole shell's fit.
+constexpr float kCapBackFitReach = 2.094f;  // 120°: the posterior fit needs this much arc behind the centre
+constexpr float kCapBandAngle = 0.873f;     // 50°: beyond the limbus (29° for an 11.5 mm cornea on a 12 mm globe)
+SphereFit cap_band_fit(const std::vector<Vec3>& shell, const SphereFit& whole, const Vec3& dir) {
+  std::vector<Vec3> band;
+  for (const Vec3& p : shell) {
+    const Vec3 q = p - whole.centre;
+    const float d = q.norm();
+    if (d > 0 && std::acos(std::clamp(q.dot(dir) / d, -1.f, 1.f)) > kCapBandAngle) band.push_back(p);
+  }
+  if (band.size() < kMinVertices) return whole;
+  const SphereFit f = fit_sphere(band);
+  if (!f.ok || !(f.radius >= kMinRadiusMm && f.radius <= kMaxRadiusMm) || (f.centre - whole.centre).norm() > 0.25f * whole.radius)
+    return whole;
+  return f;
+}
+
+float max_angle_from(const std::vector<Vec3>& points, const Vec3& centre, const Vec3& dir) {
+  float widest = 0;
+  for (const Vec3& p : points) {
+    const Vec3 q = p - centre;
+    const float d = q.norm();
+    if (d > 0) widest = std::max(widest, std::acos(std::clamp(q.dot(dir) / d, -1.f, 1.f)));
+  }
+  return widest;
+}
+
 }  // namespace
+
+float front_cap_reach(const std::vector<Vec3>& points, const Vec3& centre) {
+  constexpr int kSectors = 12;
+  Vec3 axis = Vec3::Zero();
+  for (const Vec3& p : points) {
+    const Vec3 q = p - centre;
+    if (q.norm() > 0) axis += q.normalized();
+  }
+  if (points.size() < 4 || axis.norm() <= 1e-6f * float(points.size())) return 0;
+  axis.normalize();
+  Vec3 x = axis.cross(Vec3::UnitY());
+  if (x.norm() < 1e-3f) x = axis.cross(Vec3::UnitX());
+  x.normalize();
+  const Vec3 y = axis.cross(x);
+  std::array<float, kSectors> widest{};
+  for (const Vec3& p : points) {
+    const Vec3 q = p - centre;
+    const float d = q.norm();
+    if (d <= 0) continue;
+    const float angle = std::acos(std::clamp(q.dot(axis) / d, -1.f, 1.f));
+    if (angle < 0.01f) continue;  // on the axis: no azimuth
+    const double phi = std::atan2(double(q.dot(y)), double(q.dot(x)));
+    const int s = std::clamp(int((phi + kPi) / (2 * kPi) * kSectors), 0, kSectors - 1);
+    widest[size_t(s)] = std::max(widest[size_t(s)], angle);
+  }
+  return *std::min_element(widest.begin(), widest.end());
+}
 
 Result<std::array<Eyeball, 2>> detect_eyeballs(const Mesh& mesh) {
   if (std::string why = validate_mesh(mesh); !why.empty())
@@ -294,7 +353,20 @@ Result<std::array<Eyeball, 2>> detect_eyeballs(const Mesh& mesh) {
       // the line of sight (twice, the second time about the first result), so
       // that a corneal bulge or a front that is not spherical does not pull the
       // centre forward (ICT-FaceKit: 1.2 mm behind the whole-shell fit).
-      for (int pass = 0; pass < 2; ++pass) {
+      // A front cap (a shell cut less than 120° from the axis) has too thin a
+      // band behind its centre for that fit: its sphere is fitted to the band
+      // about its equator beyond 50° from the line of sight instead.
+      points.clear();
+      for (uint32_t v : pieces[g.primary].vertices) points.push_back(mesh.positions[v]);
+      const bool cap = max_angle_from(points, e.centre, dir) < kCapBackFitReach;
+      if (cap) {
+        const SphereFit band = cap_band_fit(points, f, dir);
+        e.centre = band.centre;
+        e.radius_mm = band.radius;
+        const Vec3 d2 = front - band.centre;
+        if (d2.norm() > 1e-3f * band.radius) dir = d2.normalized();
+      }
+      for (int pass = 0; pass < 2 && !cap; ++pass) {
         points.clear();
         for (uint32_t v : pieces[g.primary].vertices)
           if ((mesh.positions[v] - e.centre).dot(dir) < 0) points.push_back(mesh.positions[v]);

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "palpebra/geometry/topology.hpp"
+#include "palpebra/head/eyeball_detection.hpp"
 
 namespace palpebra {
 
@@ -83,7 +84,14 @@ Mesh classify_parts_by_geometry(const Mesh& mesh, const std::array<Eyeball, 2>& 
         if (q.norm() > 0) wrap += q.normalized();
       }
       mean_r /= float(c.vertices.size());
-      const bool whole = wrap.norm() < 0.5f * float(c.vertices.size());
+      // A whole shell wraps around the centre; a front cap (a sclera cut at or
+      // behind its equator) reaches 80° or more from its axis all round.
+      bool whole = wrap.norm() < 0.5f * float(c.vertices.size());
+      if (!whole) {
+        std::vector<Vec3> points;
+        for (uint32_t v : c.vertices) points.push_back(mesh.positions[v]);
+        whole = front_cap_reach(points, eye.centre) >= kFrontCapReach;
+      }
       if (whole) {
         c.cls = Class::iris;
         if (mean_r > sclera_radius) sclera_radius = mean_r, sclera = int(i);

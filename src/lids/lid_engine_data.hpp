@@ -127,10 +127,10 @@ inline float arc_arm(const EyeLids& lids, size_t i) {
 }
 
 // The radial clearance a lid vertex keeps over the turned globe in the contact
-// stage: its rest clearance, and at least contact (1 µm). Skin the head itself
-// puts inside the globe at rest is put on it (lid_globe_contact.cpp).
-constexpr float kContactMm = 1e-3f;
-inline float contact_keep_mm(float rest_clearance_mm) { return std::max(rest_clearance_mm, kContactMm); }
+// stage: its own rest clearance. Skin the head itself puts inside the globe at
+// rest (a negative clearance) keeps its rest depth and goes no deeper, so the
+// rest pose is the input (lid_globe_contact.cpp).
+inline float contact_keep_mm(float rest_clearance_mm) { return rest_clearance_mm; }
 
 struct EngineData {
   LidMethod method = LidMethod::palpebra;

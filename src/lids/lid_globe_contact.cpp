@@ -6,13 +6,15 @@
 // from the centre is at least the surface's radius along the same ray. Each lid
 // vertex keeps at least its rest (radial) clearance c0: where the turned cornea
 // would bring the surface closer, the vertex is pushed out along its ray to
-// surface + max(c0, kContactMm). Inner (posterior) lid vertices therefore stay
+// surface + c0. Inner (posterior) lid vertices therefore stay
 // in contact with the globe, and outer ones move by the same amount, so the lid
-// keeps its thickness as the cornea passes beneath it. OUR CHOICE: skin that the
-// head itself puts inside the globe at rest (c0 < 0; ICT-FaceKit's lid margins
-// by up to 0.6 mm and its socket lining behind them by up to 1.9 mm, against
-// the measured globe) is put on the globe too, so the lids never enter the eye,
-// in primary position included. The push fades out for skin whose rest
+// keeps its thickness as the cornea passes beneath it. Skin that the head
+// itself puts inside the globe at rest (c0 < 0; ICT-FaceKit's lid rims and the
+// socket lining behind them, up to 2.2 mm against the measured globe) keeps its
+// own rest depth: it is never pushed out at rest (a user's neutral face comes
+// back as they made it) and never goes deeper than it rests, the same rule
+// measured by min_clearance_mm (lid_measurements.hpp) and the penetration grid.
+// The push fades out for skin whose rest
 // clearance exceeds 3–5 mm (skin that far from the globe is not lid resting on
 // it; the surface's relief, the cornea's bulge, is about 1 mm for the built-in
 // globe and 2.7 mm for ICT's, so such skin is never reached by it under

@@ -40,8 +40,14 @@ EyeMeasurement measure_eye(const Mesh& rest, const Mesh& posed, const EyeRig& ey
   m.fissure_width_mm = (posed.positions[eye.lateral_canthus()] - posed.positions[eye.medial_canthus()]).norm();
   const Vec3 gaze = eye_gaze_direction(eye.eyeball, applied);
   const EyeballSurface globe = eyeball_surface(eye.eyeball, gaze);  // = eyeball_signed_distance, set up once
+  // Measured from each vertex's rest depth where the skin starts inside the
+  // globe (the contact rule of lid_globe_contact.cpp): now − min(0, rest).
+  const EyeballSurface at_rest = eyeball_surface(eye.eyeball, eye.eyeball.primary_direction.normalized());
   float mind = std::numeric_limits<float>::infinity();
-  for (uint32_t v : clearance_set) mind = std::min(mind, globe.signed_distance(posed.positions[v] - eye.eyeball.centre));
+  for (uint32_t v : clearance_set) {
+    const float rest_depth = std::min(0.f, at_rest.signed_distance(rest.positions[v] - eye.eyeball.centre));
+    mind = std::min(mind, globe.signed_distance(posed.positions[v] - eye.eyeball.centre) - rest_depth);
+  }
   m.min_clearance_mm = clearance_set.empty() ? 0.0 : double(mind);
   return m;
 }

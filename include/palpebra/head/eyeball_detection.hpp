@@ -6,7 +6,10 @@
 //             fits 15.8 mm), and wrapping around its centre (the mean unit
 //             direction from the centre to its vertices is shorter than 0.5, so
 //             strips and caps in front of the globe such as tear films or
-//             occlusion meshes are not shells). Components whose triangles belong
+//             occlusion meshes are not shells), or a front cap: a sphere cut at
+//             or behind its equator (character-creator and game eyes), whose
+//             vertices reach at least 80° from its axis in each of 12 sectors
+//             of azimuth (front_cap_reach). Components whose triangles belong
 //             to eye parts (PartKind sclera, iris, cornea, pupil) with a sphere fit
 //             of radius 8-18 mm and RMS below 10% also count as shells.
 //   eyeball   shells whose centres lie within 3 mm of each other (the sclera and
@@ -27,7 +30,10 @@
 //             shell's, relative to the centroid of the component it is joined to.
 // The two eyeballs with most vertices are kept; the one with larger x is the left
 // eye (+X is the head's own left).
-//   centre, radius_mm   the sphere fit of the eyeball's largest shell (the sclera)
+//   centre, radius_mm   the sphere fit of the eyeball's largest shell (the sclera):
+//                       of its half behind the centre when it reaches 120° or
+//                       more from the line of sight, else (a front cap) of its
+//                       band beyond 50° from it, clear of the cornea
 //   primary_direction   from the centre toward the centroid of the iris / cornea /
 //                       pupil: vertices of those part kinds if any, else the other
 //                       shells of the eyeball; +Z when neither exists
@@ -37,6 +43,7 @@
 #pragma once
 
 #include <array>
+#include <vector>
 
 #include "palpebra/error.hpp"
 #include "palpebra/eyes/eyeball.hpp"
@@ -51,5 +58,15 @@ namespace palpebra {
 //    shell, centre (x, y, z) mm, radius r mm) shares vertices with it[; the right
 //    eye ...]; expected each eyeball to be a separate part"
 Result<std::array<Eyeball, 2>> detect_eyeballs(const Mesh& mesh);
+
+// How far a piece reaches around `centre` from its own axis (the mean unit
+// direction to its points): the smallest, over 12 sectors of azimuth about the
+// axis, of the largest angle from it (radians). A sphere cut at its equator
+// reaches 90° (π/2), one cut behind it more; a whole sphere, π. 0 for fewer
+// than 4 points or a piece with no axis.
+float front_cap_reach(const std::vector<Vec3>& points, const Vec3& centre);
+// Pieces that reach this far are front caps (80°: a sphere cut at its
+// equator, less the row of triangles the cut removes).
+inline constexpr float kFrontCapReach = 1.396f;
 
 }  // namespace palpebra

@@ -15,7 +15,11 @@ struct EyeMeasurement {
   double lower_lid_mm = 0;            // Y displacement of the lower margin midpoint from rest
   double aperture_mm = 0;             // vertical distance between those two points now
   double fissure_width_mm = 0;        // medial to lateral canthus
-  double min_clearance_mm = 0;        // smallest signed distance skin-to-globe over the lid region
+  // Smallest signed distance skin-to-globe over the lid region, measured from
+  // each vertex's rest depth where the skin starts inside the globe:
+  // min over v of d_now(v) − min(0, d_rest(v)). 0 at rest on a head whose skin
+  // touches or enters its globe; negative only where skin goes deeper than it rests.
+  double min_clearance_mm = 0;
 };
 
 // The skin vertices whose clearance is measured: skin (not eyeball, not lashes)
