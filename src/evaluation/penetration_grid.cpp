@@ -1,4 +1,5 @@
-// Penetration depth of the lid skin into the globe over a gaze × closure grid.
+// Penetration depth of the lid skin into the globe over a gaze × closure grid,
+// beyond each vertex's rest depth (measure_eye's min_clearance_mm).
 #include "palpebra/evaluation/penetration_grid.hpp"
 
 #include <algorithm>

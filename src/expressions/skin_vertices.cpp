@@ -16,7 +16,7 @@ std::vector<uint8_t> skin_vertex_mask(const Head& head) {
   for (size_t f = 0; f < mesh.triangles.size(); ++f) {
     const uint16_t p = mesh.part_of(f);
     const PartKind k = p < mesh.parts.size() ? mesh.parts[p].kind : PartKind::skin;
-    if (k != PartKind::skin && k != PartKind::lid_margin && k != PartKind::other) continue;
+    if (k != PartKind::skin && k != PartKind::lid_margin && k != PartKind::canthal && k != PartKind::other) continue;
     const Triangle& t = mesh.triangles[f];
     bool ok = true;
     for (uint32_t v : t) ok = ok && v < nv && !eyeball[v] && !attached[v];

@@ -24,6 +24,7 @@ const char* part_kind_name(PartKind k) {
     case PartKind::lid_margin: return "lid_margin";
     case PartKind::lashes: return "lashes";
     case PartKind::teeth: return "teeth";
+    case PartKind::canthal: return "canthal";
     case PartKind::other: return "other";
   }
   return "other";
@@ -40,6 +41,9 @@ PartKind part_kind_from_name(const std::string& name) {
   if (has("cornea")) return PartKind::cornea;
   if (has("margin")) return PartKind::lid_margin;
   if (has("teeth") || has("tooth") || has("gum")) return PartKind::teeth;
+  if (has("lacrimal") || has("tear") || has("caruncle") || has("occlusion") ||
+      ((has("blend") || has("socket")) && (has("eye") || has("orbit"))))
+    return PartKind::canthal;
   if (has("skin") || has("face") || has("head")) return PartKind::skin;
   return PartKind::other;
 }

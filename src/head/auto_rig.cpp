@@ -19,7 +19,7 @@ namespace palpebra {
 namespace {
 
 bool is_attached_kind(const Part& p) {
-  if (p.kind == PartKind::lashes || p.kind == PartKind::lid_margin) return true;
+  if (p.kind == PartKind::lashes || p.kind == PartKind::lid_margin || p.kind == PartKind::canthal) return true;
   if (p.kind != PartKind::other) return false;
   if (p.name == kLidAttachmentPartName) return true;
   std::string n;
@@ -36,13 +36,35 @@ float attachment_reach_mm(const Eyeball& e) {
   return std::max(e.radius_mm, e.profile ? e.profile->max_radius_mm() : 0.f) + 12.f;
 }
 
-// Binds each vertex of attached parts near an eye to the nearest margin vertex.
+// Per vertex: 1 where it is in a canthal part (kind canthal) whose connected
+// component also holds skin (an eye socket joined to the face): such tissue
+// moves as the lid skin does and is not bound to the margins.
+std::vector<char> canthal_joined_to_skin(const Mesh& mesh) {
+  const Components comps = connected_components(mesh);
+  std::vector<char> has_skin(comps.count, 0), out(mesh.vertex_count(), 0);
+  for (size_t f = 0; f < mesh.triangle_count(); ++f) {
+    const uint16_t p = mesh.part_of(f);
+    if (p < mesh.parts.size() && mesh.parts[p].kind == PartKind::skin) has_skin[comps.component[mesh.triangles[f][0]]] = 1;
+  }
+  for (size_t f = 0; f < mesh.triangle_count(); ++f) {
+    const uint16_t p = mesh.part_of(f);
+    if (p < mesh.parts.size() && mesh.parts[p].kind == PartKind::canthal)
+      for (uint32_t v : mesh.triangles[f]) out[v] = has_skin[comps.component[v]];
+  }
+  return out;
+}
+
+// Binds each vertex of attached parts near an eye to the nearest margin vertex;
+// those of canthal parts are listed in the eye's `canthal` too.
 void bind_attached(const Mesh& mesh, HeadRig& rig) {
-  std::vector<char> attached(mesh.positions.size(), 0), eyeball(mesh.positions.size(), 0);
+  std::vector<char> attached(mesh.positions.size(), 0), eyeball(mesh.positions.size(), 0),
+      canthal(mesh.positions.size(), 0);
+  const std::vector<char> joined = canthal_joined_to_skin(mesh);
   for (size_t f = 0; f < mesh.triangles.size(); ++f) {
     const uint16_t p = mesh.part_of(f);
     if (p < mesh.parts.size() && is_attached_kind(mesh.parts[p]))
-      for (uint32_t v : mesh.triangles[f]) attached[v] = 1;
+      for (uint32_t v : mesh.triangles[f])
+        if (!joined[v]) attached[v] = 1, canthal[v] = canthal[v] || mesh.parts[p].kind == PartKind::canthal;
   }
   for (const EyeRig& e : rig.eyes)
     for (uint32_t v : e.eyeball.vertices) eyeball[v] = 1;
@@ -64,7 +86,10 @@ void bind_attached(const Mesh& mesh, HeadRig& rig) {
           }
         }
     }
-    if (best_eye >= 0) rig.eyes[best_eye].attached.push_back({v, best_margin});
+    if (best_eye >= 0) {
+      rig.eyes[best_eye].attached.push_back({v, best_margin});
+      if (canthal[v]) rig.eyes[best_eye].canthal.push_back(v);  // in vertex order: sorted
+    }
   }
 }
 
@@ -77,11 +102,12 @@ void fill_confidences(const Mesh& mesh, const HeadRig& rig, bool by_geometry, Ri
   enum Cls : uint8_t { none, skin, eyeball, lashes, attachment, teeth, other };
   std::vector<uint8_t> cls(nv, none);
   std::vector<char> front_kind(nv, 0), sclera_kind(nv, 0);
+  const std::vector<char> joined = canthal_joined_to_skin(mesh);  // socket lining: moves as skin
   for (size_t f = 0; f < mesh.triangle_count(); ++f) {
     const uint16_t p = mesh.part_of(f);
     const Part part = p < mesh.parts.size() ? mesh.parts[p] : Part{"", PartKind::other};
     Cls c = other;
-    if (part.kind == PartKind::skin) c = skin;
+    if (part.kind == PartKind::skin || (part.kind == PartKind::canthal && joined[mesh.triangles[f][0]])) c = skin;
     else if (part.kind == PartKind::lashes) c = lashes;
     else if (is_attached_kind(part)) c = attachment;
     else if (part.kind == PartKind::teeth) c = teeth;
@@ -212,7 +238,7 @@ Result<HeadRig> auto_rig(const Mesh& input, RigReport* report) {
   // Names when the file has them, geometry when it does not.
   // (With names, geometry still finds lashes and lid attachments left unnamed.)
   const bool named = has_named_skin(input);
-  const Mesh mesh = classify_parts_by_geometry(input, *eyes, &r.notes, named);
+  Mesh mesh = classify_parts_by_geometry(input, *eyes, &r.notes, named);
   // Primary position looks straight ahead of the head, not along each globe's
   // optical axis (scans often have eyes turned out a few degrees: ICT's 6.9°).
   // The head's frame comes from the eyes: +X from the right eye to the left,
@@ -257,6 +283,17 @@ Result<HeadRig> auto_rig(const Mesh& input, RigReport* report) {
       r.notes.push_back(std::string(side_name(rig.eyes[i].eyeball.side)) +
                         " lid opening: the skin closes over the eye; the opening is the rim of the skin that faces "
                         "away from the globe (less certain than a boundary loop)");
+  }
+  {
+    size_t socket = 0;
+    mesh = classify_eye_sockets(mesh, rig.eyeballs(),
+                                {{{&rig.eyes[0].upper_margin, &rig.eyes[0].lower_margin},
+                                  {&rig.eyes[1].upper_margin, &rig.eyes[1].lower_margin}}},
+                                &socket);
+    if (socket > 0)
+      r.notes.push_back("eye sockets: " + std::to_string(socket) +
+                        " skin triangles behind the lid openings (canthal tissue joined to the skin; they move as "
+                        "the lid skin does)");
   }
   bind_attached(mesh, rig);
   for (int i = 0; i < 2; ++i) {

@@ -156,7 +156,7 @@ Mesh classify_parts_by_geometry(const Mesh& mesh, const std::array<Eyeball, 2>& 
                  {Class::cornea, "cornea (by geometry)", PartKind::cornea},
                  {Class::pupil, "pupil (by geometry)", PartKind::pupil},
                  {Class::lashes, "lashes (by geometry)", PartKind::lashes},
-                 {Class::lid_attachment, kLidAttachmentPartName, PartKind::other},
+                 {Class::lid_attachment, kLidAttachmentPartName, PartKind::canthal},
                  {Class::other, "other (by geometry)", PartKind::other}};
   // Room for the new parts: part indices are 16-bit.
   if (out.parts.size() + std::size(classes) > std::numeric_limits<uint16_t>::max()) {

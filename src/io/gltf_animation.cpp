@@ -58,6 +58,7 @@ int material_for(tinygltf::Model& model, const Part& part) {
     case PartKind::lashes: color(0.05, 0.04, 0.035, 1, 0.6); break;
     case PartKind::lid_margin: color(0.75, 0.45, 0.42, 1, 0.3); break;
     case PartKind::teeth: color(0.92, 0.89, 0.80, 1, 0.35); break;
+    case PartKind::canthal:
     case PartKind::other: color(0.7, 0.6, 0.55, 1, 0.6); break;
   }
   model.materials.push_back(m);

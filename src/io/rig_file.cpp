@@ -95,6 +95,7 @@ Result<void> write_rig_json(const std::filesystem::path& path, const HeadRig& ri
     if (!e.upper_crease.empty()) je["upper_crease"] = e.upper_crease;
     je["attached"] = json::array();
     for (auto [v, m] : e.attached) je["attached"].push_back({v, m});
+    if (!e.canthal.empty()) je["canthal"] = e.canthal;
     j["eyes"][side_name(e.eyeball.side)] = je;
   }
   return write_bytes_atomically(path, j.dump(1) + "\n");
@@ -174,6 +175,8 @@ Result<HeadRig> parse_rig_json(std::string_view text, const std::string& name, c
         if (pair.size() != 2) throw Failure(r.at(base + ".attached[" + std::to_string(i) + "]") + "expected [vertex, margin_vertex]");
         e.attached.push_back({pair[0], pair[1]});
       }
+      e.canthal = r.indices(je.value("canthal", json()), base + ".canthal", false);
+      std::sort(e.canthal.begin(), e.canthal.end());
     }
     return rig;
   } catch (const Failure& f) {

@@ -138,6 +138,7 @@ Result<EngineData> EngineData::build(const Head& head, LidMethod method) {
       const bool upper = std::find(rig.upper_margin.begin(), rig.upper_margin.end(), a[1]) != rig.upper_margin.end();
       const auto& margin = upper ? rig.upper_margin : rig.lower_margin;
       MarginLerp root{a[1], a[1], 0};
+      std::array<uint32_t, 2> ends{a[1], a[1]};
       if (std::find(margin.begin(), margin.end(), a[1]) != margin.end()) {
         float best = std::numeric_limits<float>::infinity();
         const Vec3& p = rest.positions[a[0]];
@@ -147,13 +148,25 @@ Result<EngineData> EngineData::build(const Head& head, LidMethod method) {
           const float len2 = ab.squaredNorm();
           const float t = len2 > 0 ? std::clamp((p - A).dot(ab) / len2, 0.f, 1.f) : 0.f;
           const float d = (A + t * ab - p).squaredNorm();
-          if (d < best) best = d, root = {margin[k], margin[k + 1], t};
+          if (d < best)
+            best = d, root = {margin[k], margin[k + 1], t},
+            ends = {margin[k > 0 ? k - 1 : k], margin[k + 2 < margin.size() ? k + 2 : k + 1]};
         }
+      }
+      Vec3 at, frame[3];
+      const Vec3 offset = rest.positions[a[0]] - ((1 - root.t) * rest.positions[root.a] + root.t * rest.positions[root.b]);
+      Vec3 local = Vec3::Constant(std::numeric_limits<float>::quiet_NaN());  // NaN: translate only
+      if (margin_frame(rest.positions.data(), L.eyeball.centre, root, ends, at, frame))
+        local = Vec3(offset.dot(frame[0]), offset.dot(frame[1]), offset.dot(frame[2]));
+      if (std::binary_search(rig.canthal.begin(), rig.canthal.end(), a[0])) {
+        L.canthal_entry.push_back(uint32_t(L.attached.size()));
+        L.canthal_depth.push_back((at - L.eyeball.centre).norm() - (rest.positions[a[0]] - L.eyeball.centre).norm());
       }
       L.attached.push_back(a);
       L.attached_root.push_back(root);
-      L.attached_offset.push_back(rest.positions[a[0]] -
-                                  ((1 - root.t) * rest.positions[root.a] + root.t * rest.positions[root.b]));
+      L.attached_ends.push_back(ends);
+      L.attached_offset.push_back(offset);
+      L.attached_local.push_back(local);
     }
     record_expression_fade(L.regions, expression_fade[size_t(e)], rest.positions.size());
     keep_only_moving(L);
@@ -198,16 +211,39 @@ void EngineData::pose_eye_reference(const Head& head, int e, const EyeDrive& dri
   move_attached_reference(L, rest, out);
 }
 
-// Attached parts (lashes, tear line) move with their root on the margin
-// polyline. OUR CHOICE: translation only. Turning them with the lid's
-// elevation change twists lash cards whose vertices root at different points
-// of the margin (measured on the ICT-FaceKit lashes: about 7x more folded
-// lash triangles at half blink).
+namespace {
+// Canthal tissue no farther from the eye's centre c than its root now is,
+// less its rest depth below it.
+void keep_behind_skin(const EyeLids& L, size_t k, const Vec3& root, Vec3& p) {
+  const Vec3& c = L.eyeball.centre;
+  const float limit = (root - c).norm() - L.canthal_depth[k];
+  const Vec3 q = p - c;
+  const float r = q.norm();
+  if (r > limit && r > 0 && limit > 0) p = c + (limit / r) * q;
+}
+}  // namespace
+
+// Attached parts (lashes, canthal tissue) turn rigidly about their root on the
+// margin polyline with the margin's local frame, so lashes swing down with
+// the lid in a blink. Each vertex is rooted at its own nearest margin point;
+// a lash's root and tip share about the same one (a lash stands across the
+// margin, so its points' nearest margin points nearly coincide), and the
+// frame varies smoothly along the margin (interpolated tangents), so a strip
+// turns without twisting.
 void move_attached(const EyeLids& L, Mesh& out) {
   Vec3* __restrict pos = out.positions.data();
+  size_t k = 0;
   for (size_t j = 0; j < L.attached.size(); ++j) {
     const MarginLerp& r = L.attached_root[j];
-    pos[L.attached[j][0]] = L.attached_offset[j] + ((1 - r.t) * pos[r.a] + r.t * pos[r.b]);
+    const Vec3& local = L.attached_local[j];
+    Vec3 root, f[3];
+    Vec3 p;
+    if (!std::isnan(local.x()) && margin_frame(pos, L.eyeball.centre, r, L.attached_ends[j], root, f))
+      p = root + local.x() * f[0] + local.y() * f[1] + local.z() * f[2];
+    else
+      p = L.attached_offset[j] + ((1 - r.t) * pos[r.a] + r.t * pos[r.b]), root = p - L.attached_offset[j];
+    if (k < L.canthal_entry.size() && L.canthal_entry[k] == j) keep_behind_skin(L, k++, root, p);
+    pos[L.attached[j][0]] = p;
   }
 }
 
@@ -215,9 +251,17 @@ void move_attached_reference(const EyeLids& L, const Mesh& rest, Mesh& out) {
   for (size_t j = 0; j < L.attached.size(); ++j) {
     const uint32_t v = L.attached[j][0];
     const MarginLerp& r = L.attached_root[j];
-    const Vec3 m0 = (1 - r.t) * rest.positions[r.a] + r.t * rest.positions[r.b];
-    const Vec3 m1 = (1 - r.t) * out.positions[r.a] + r.t * out.positions[r.b];
-    out.positions[v] = rest.positions[v] + (m1 - m0);
+    Vec3 root0, f0[3], root1, f1[3];
+    const bool turn = margin_frame(rest.positions.data(), L.eyeball.centre, r, L.attached_ends[j], root0, f0) &&
+                      margin_frame(out.positions.data(), L.eyeball.centre, r, L.attached_ends[j], root1, f1);
+    root0 = (1 - r.t) * rest.positions[r.a] + r.t * rest.positions[r.b];
+    root1 = (1 - r.t) * out.positions[r.a] + r.t * out.positions[r.b];
+    const Vec3 d = rest.positions[v] - root0;
+    Vec3 p = root1 + d;
+    if (turn) p = root1 + d.dot(f0[0]) * f1[0] + d.dot(f0[1]) * f1[1] + d.dot(f0[2]) * f1[2];
+    const auto it = std::lower_bound(L.canthal_entry.begin(), L.canthal_entry.end(), uint32_t(j));
+    if (it != L.canthal_entry.end() && *it == j) keep_behind_skin(L, size_t(it - L.canthal_entry.begin()), root1, p);
+    out.positions[v] = p;
   }
 }
 

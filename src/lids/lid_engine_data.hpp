@@ -91,7 +91,15 @@ struct EyeLids {
   std::vector<float> contact_weight;
   std::vector<std::array<uint32_t, 2>> attached;  // (vertex, margin vertex it follows), as the rig gives them
   std::vector<MarginLerp> attached_root;          // per attached vertex: its nearest point on that margin
+  // Per attached vertex: the margin vertices before root.a and after root.b
+  // (the tangents' central differences; the vertex itself at a canthus).
+  std::vector<std::array<uint32_t, 2>> attached_ends;
   std::vector<Vec3> attached_offset;              // per attached vertex: its rest position minus its root's
+  std::vector<Vec3> attached_local;               // the same offset in the root's rest margin frame (T, N, B)
+  // Canthal tissue (rig.canthal): entries of `attached`, and each one's rest
+  // depth below its root, |root − centre| − |vertex − centre| (mm).
+  std::vector<uint32_t> canthal_entry;
+  std::vector<float> canthal_depth;
   // Margins for the closure stage: upper margin vertices then lower (each sorted
   // medial -> lateral), and per region vertex where its canthal coordinate falls
   // on each margin, as slots into margin_vertices.
@@ -127,10 +135,13 @@ inline float arc_arm(const EyeLids& lids, size_t i) {
 }
 
 // The radial clearance a lid vertex keeps over the turned globe in the contact
-// stage: its own rest clearance. Skin the head itself puts inside the globe at
-// rest (a negative clearance) keeps its rest depth and goes no deeper, so the
-// rest pose is the input (lid_globe_contact.cpp).
-inline float contact_keep_mm(float rest_clearance_mm) { return rest_clearance_mm; }
+// stage: its own rest clearance, plus kContactMm so that float rounding (head
+// coordinates of 100 mm carry 8e-6 mm) never leaves it deeper than it rests.
+// Skin the head itself puts inside the globe at rest (a negative clearance)
+// keeps its rest depth and goes no deeper, so the rest pose is the input within
+// 1e-4 mm (lid_globe_contact.cpp).
+constexpr float kContactMm = 3e-5f;
+inline float contact_keep_mm(float rest_clearance_mm) { return rest_clearance_mm + kContactMm; }
 
 struct EngineData {
   LidMethod method = LidMethod::palpebra;
@@ -184,9 +195,32 @@ void build_lid_kernel(const Mesh& rest, LidMethod method, EyeLids& lids);
 void pose_lid_kernel(const EyeLids& lids, LidMethod method, const EyeDrive& drive, double contact, Mesh& out);
 // Its contact stage alone, over the positions `out` holds.
 void contact_lid_kernel(const EyeLids& lids, const EyeDrive& drive, double contact, Mesh& out);
-// Moves each attached vertex (lashes) with its root on the margin (translation):
-// its rest offset from the root plus the root's posed position (move_attached),
-// or rest + (posed root − rest root) as the reference computes it.
+// The lid margin's local frame at an attached vertex's root (the columns of
+// `frame`): T along the margin (the margin's tangents at root.a and root.b,
+// central differences, interpolated by root.t), N the direction from the eye's
+// centre to the root made orthogonal to T, B = T × N. False where degenerate.
+inline bool margin_frame(const Vec3* pos, const Vec3& centre, const MarginLerp& r, const std::array<uint32_t, 2>& ends,
+                         Vec3& root, Vec3 frame[3]) {
+  root = (1 - r.t) * pos[r.a] + r.t * pos[r.b];
+  const Vec3 T = (1 - r.t) * (pos[r.b] - pos[ends[0]]) + r.t * (pos[ends[1]] - pos[r.a]);
+  const float tl = T.norm();
+  if (!(tl > 1e-6f)) return false;
+  frame[0] = T / tl;
+  const Vec3 n = root - centre;
+  const Vec3 N = n - n.dot(frame[0]) * frame[0];
+  const float nl = N.norm();
+  if (!(nl > 1e-6f)) return false;
+  frame[1] = N / nl;
+  frame[2] = frame[0].cross(frame[1]);
+  return true;
+}
+// Moves each attached vertex with its root on the margin: lashes and canthal
+// tissue turn rigidly about their root with the margin's local frame
+// (margin_frame; translation where the frame is degenerate), then canthal
+// tissue is kept behind the lid skin: no farther from the eye's centre than
+// its root now is, less its rest depth below it. move_attached_reference
+// computes the same from the rest mesh (the reference the fused pass is tested
+// against).
 void move_attached(const EyeLids& lids, Mesh& out);
 void move_attached_reference(const EyeLids& lids, const Mesh& rest, Mesh& out);
 

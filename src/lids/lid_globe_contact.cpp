@@ -6,7 +6,7 @@
 // from the centre is at least the surface's radius along the same ray. Each lid
 // vertex keeps at least its rest (radial) clearance c0: where the turned cornea
 // would bring the surface closer, the vertex is pushed out along its ray to
-// surface + c0. Inner (posterior) lid vertices therefore stay
+// surface + c0 (+ 30 nm against rounding, contact_keep_mm). Inner (posterior) lid vertices therefore stay
 // in contact with the globe, and outer ones move by the same amount, so the lid
 // keeps its thickness as the cornea passes beneath it. Skin that the head
 // itself puts inside the globe at rest (c0 < 0; ICT-FaceKit's lid rims and the

@@ -42,7 +42,7 @@ float band_falloff(float s) {
 namespace {
 
 bool is_skin_kind(PartKind k) {
-  return k == PartKind::skin || k == PartKind::lid_margin || k == PartKind::other;
+  return k == PartKind::skin || k == PartKind::lid_margin || k == PartKind::canthal || k == PartKind::other;
 }
 
 // Margin vertices sorted by canthal coordinate, for MarginLerp lookups.

@@ -15,6 +15,7 @@ MaskLabel mask_label_of(PartKind kind) {
     case PartKind::lid_margin: return MaskLabel::lid_margin;
     case PartKind::lashes: return MaskLabel::lashes;
     case PartKind::teeth:
+    case PartKind::canthal:
     case PartKind::other: return MaskLabel::other;
   }
   return MaskLabel::other;

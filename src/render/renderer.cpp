@@ -92,6 +92,7 @@ PartDraw classify(const Part& part) {
     case PartKind::lid_margin: d.shade = shaders::shade_lid_margin; break;
     case PartKind::lashes: d.shade = shaders::shade_lashes; break;
     case PartKind::teeth: d.shade = shaders::shade_other; break;
+    case PartKind::canthal:
     case PartKind::other:
       d.shade = shaders::shade_other;
       // Scanned heads carry helper shells around the eye: occlusion and blend

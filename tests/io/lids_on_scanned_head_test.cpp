@@ -59,17 +59,20 @@ TEST(LidsOnScannedHead, ThesisCalibrationClearanceAndBlinkHoldOnIct) {
     }
     for (int pitch = -30; pitch <= 30; pitch += 10)
       EXPECT_LE(measure(*e, state_of(0, pitch, 1)).aperture_mm, 0.3) << lid_method_name(m) << " pitch " << pitch;
-    // The lashes follow the lid margin: at a full blink looking up each bound
-    // vertex moves as the margin does where it is rooted, between its margin
-    // vertex and that vertex's neighbours on the margin (it follows the nearest
-    // point of the margin polyline), while the upper margin travels about 10 mm.
+    // The lashes follow the lid margin: at a full blink looking up each lash
+    // vertex turns rigidly about its root on the margin with the margin's local
+    // frame (issue #17; canthal_and_lashes_test.cpp checks the turn), so it
+    // stays as far from its margin vertex as it rests, within the spread of
+    // that vertex's neighbours' motion (it is rooted on the nearest point of the
+    // margin polyline) and 2 %, while the upper margin travels about 10 mm.
     {
       (void)measure(*e, state_of(0, 20, 1));
       double worst = 0, margin_travel = 0;
       auto moved = [&](uint32_t v) { return Vec3(out.positions[v] - h->mesh.positions[v]); };
       for (const EyeRig& eye : h->rig.eyes)
         for (auto [v, root] : eye.attached) {
-          const Vec3 dv = moved(v), dr = moved(root);
+          if (std::binary_search(eye.canthal.begin(), eye.canthal.end(), v)) continue;  // canthal tissue: below
+          const Vec3 dr = moved(root);
           float spread = 0;
           for (const auto* margin : {&eye.upper_margin, &eye.lower_margin})
             for (size_t k = 0; k < margin->size(); ++k) {
@@ -77,11 +80,13 @@ TEST(LidsOnScannedHead, ThesisCalibrationClearanceAndBlinkHoldOnIct) {
               for (size_t n : {k - 1, k + 1})
                 if (n < margin->size()) spread = std::max(spread, (moved((*margin)[n]) - dr).norm());
             }
-          worst = std::max(worst, double((dv - dr).norm() - spread));
+          const float rest_d = (h->mesh.positions[v] - h->mesh.positions[root]).norm();
+          const float now_d = (out.positions[v] - out.positions[root]).norm();
+          worst = std::max(worst, double(std::abs(now_d - rest_d) - spread - 0.02f * rest_d));
           margin_travel = std::max(margin_travel, double(dr.norm()));
         }
-      std::printf("[ICT, %s] blink 1 at +20°: lashes off their margin's motion by at most %+.3f mm beyond the "
-                  "spread between neighbouring margin vertices (margin moves up to %.1f mm)\n",
+      std::printf("[ICT, %s] blink 1 at +20°: lash distances from their margin vertex off by at most %+.3f mm "
+                  "beyond the spread between neighbouring margin vertices and 2 %% (margin moves up to %.1f mm)\n",
                   lid_method_name(m), worst, margin_travel);
       if (m != LidMethod::eyeball_only) {
         EXPECT_GT(margin_travel, 3.0) << lid_method_name(m);

@@ -20,7 +20,9 @@ TEST(PartKindTeeth, GuessedFromTeethToothAndGumNames) {
   // Names that say something else keep their kinds.
   EXPECT_EQ(part_kind_from_name("M_Face"), PartKind::skin);
   EXPECT_EQ(part_kind_from_name("M_EyeLashes"), PartKind::lashes);
-  EXPECT_EQ(part_kind_from_name("M_EyeOcclusion"), PartKind::other);
+  // Canthal tissue has a kind of its own (issue #17): canthal_and_lashes_test.cpp.
+  EXPECT_EQ(part_kind_from_name("M_EyeOcclusion"), PartKind::canthal);
+  EXPECT_EQ(part_kind_from_name("Widget part"), PartKind::other);
 }
 
 // A part whose name gives no kind ("Widget part") recorded as teeth by the

@@ -124,7 +124,10 @@ TEST(Blink, UpperLidDoesNearlyAllTheTravelLowerMovesMostlyNasally_Doane1980) {
 }
 
 // Lashes (parts the rig attaches to a margin) follow their margin: rooted on
-// it, they keep their offset from their root point as the lid moves and blinks.
+// it, they turn rigidly about their root point with the margin's local frame
+// as the lid moves and blinks (issue #17): each keeps its distance from the
+// root, and its angles with the margin's tangent and with the direction from
+// the eye's centre to the root.
 TEST(Blink, AttachedLashesFollowTheirMargin) {
   SyntheticEyeOptions o;
   o.lashes = true;
@@ -152,10 +155,19 @@ TEST(Blink, AttachedLashesFollowTheirMargin) {
       uint32_t a = 0, b = 0;
       float t = 0;
       root_of(h.mesh.positions[v], a, b, t);
-      const Vec3 droot = (1 - t) * (out.positions[a] - h.mesh.positions[a]) + t * (out.positions[b] - h.mesh.positions[b]);
-      const Vec3 dl = out.positions[v] - h.mesh.positions[v];
-      EXPECT_LT((dl - droot).norm(), 1e-4f) << "lash vertex " << v;
-      moved = std::max(moved, dl.norm());
+      const Vec3 c = rig.eyeball.centre;
+      const Vec3 r0 = (1 - t) * h.mesh.positions[a] + t * h.mesh.positions[b];
+      const Vec3 r1 = (1 - t) * out.positions[a] + t * out.positions[b];
+      const Vec3 d0 = h.mesh.positions[v] - r0, d1 = out.positions[v] - r1;
+      EXPECT_NEAR(d1.norm(), d0.norm(), 0.02f * d0.norm() + 1e-3f) << "lash vertex " << v;
+      if (d0.norm() > 0.2f) {
+        const Vec3 t0 = (h.mesh.positions[b] - h.mesh.positions[a]).normalized();
+        const Vec3 t1 = (out.positions[b] - out.positions[a]).normalized();
+        EXPECT_NEAR(d1.normalized().dot(t1), d0.normalized().dot(t0), 0.05f) << "lash vertex " << v;
+        EXPECT_NEAR(d1.normalized().dot((r1 - c).normalized()), d0.normalized().dot((r0 - c).normalized()), 0.05f)
+            << "lash vertex " << v;
+      }
+      moved = std::max(moved, (out.positions[v] - h.mesh.positions[v]).norm());
     }
     EXPECT_GT(moved, 1.0f);
   }

@@ -4,8 +4,10 @@
 // At each (yaw, pitch, blink) both eyes are posed at that gaze and closure and
 // the smallest signed distance of the lid skin from the globe (cornea turned to
 // the gaze) is measured over clearance_vertices (measure_eye's
-// min_clearance_mm). The penetration depth is max(0, −clearance): 0 when no
-// skin vertex is inside the eye. The grid's angles are used as given (no
+// min_clearance_mm), from each vertex's rest depth where the skin starts inside
+// the globe (a scan whose skin rests partly inside its fitted globe). The
+// penetration depth is max(0, −clearance): 0 when no skin vertex is deeper
+// inside the eye than it rests. The grid's angles are used as given (no
 // clamping to the eye's range).
 #pragma once
 

@@ -31,6 +31,11 @@ enum class PartKind : uint8_t {
   lid_margin,
   lashes,
   teeth,  // teeth, gums, tongue: the mouth's parts, never skin
+  // Canthal tissue between the lids and the globe: caruncle, tear line
+  // (lacrimal fluid), occlusion and blend shells, eye socket lining. A
+  // separate such part is bound to the lid margins and kept behind the lid
+  // skin; one joined to the skin moves as the lid skin does.
+  canthal,
   other,  // keep last: readers map kind names over skin..other
 };
 

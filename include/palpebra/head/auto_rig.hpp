@@ -5,7 +5,10 @@
 // optical axis), each eye's lid opening (the skin boundary loop around it, split
 // at the canthi into upper and lower margins), and binds attached parts (lashes; tear-line,
 // occlusion and socket meshes near the lids) to the nearest lid margin vertex so
-// that they follow the lids. Which part is what comes from the names when they
+// that they follow the lids; those of kind canthal are listed in EyeRig::canthal
+// (kept behind the lid skin). Skin that the margin loop cuts off from the face
+// (an eye socket joined to it, classify_eye_sockets) is canthal tissue that
+// moves as the lid skin does, and counts as skin below. Which part is what comes from the names when they
 // give the skin, else from geometry (part_classification.hpp); with names,
 // geometry still finds lash strips and lid attachments left in kind-other
 // parts. Fails with a message that says what is missing (eyeball_detection.hpp,

@@ -25,6 +25,11 @@ struct EyeRig {
   // Skin vertices rigidly bound to a lid (lashes): vertex, and the margin
   // vertex it follows. Filled by rigs of heads with separate lash meshes.
   std::vector<std::array<uint32_t, 2>> attached;
+  // The attached vertices that are canthal tissue (PartKind::canthal: caruncle,
+  // tear line, occlusion and blend shells), sorted: as they follow the lids they
+  // are kept behind the lid skin (no farther out from the eye's centre, relative
+  // to their margin root, than they rest). Attached vertices not listed are lashes.
+  std::vector<uint32_t> canthal;
   // Optional ground truth from a generator: the vertices of the upper-lid crease
   // row, ordered medial to lateral (empty when unknown).
   std::vector<uint32_t> upper_crease;

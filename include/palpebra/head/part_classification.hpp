@@ -18,7 +18,7 @@
 //                   kLashReachMm off the sphere): strips growing from the lid margin
 //   lid attachment  small pieces rooted at an eye that stay within kLashReachMm of
 //                   its sphere: tear line, occlusion and caruncle meshes lying
-//                   between the lid margin and the globe. Kind `other`, part name
+//                   between the lid margin and the globe. Kind canthal, part name
 //                   kLidAttachmentPartName; they are bound to the lids but are never
 //                   skin, so the lid opening is searched for on the skin alone
 //   other           everything else (teeth, tongue, hair pieces)
@@ -37,6 +37,7 @@ inline constexpr float kSkinAreaShare = 0.2f;
 inline constexpr float kRootedMm = 3.0f;
 inline constexpr float kLashReachMm = 5.5f;
 inline constexpr const char* kLidAttachmentPartName = "lid attachment (by geometry)";
+inline constexpr const char* kEyeSocketPartName = "eye socket (by geometry)";
 
 // True when some part of `mesh` is of kind skin: its names are used as they are.
 bool has_named_skin(const Mesh& mesh);
@@ -50,5 +51,19 @@ bool has_named_skin(const Mesh& mesh);
 // lashes or lid attachments (an unnamed lash strip next to a named face).
 Mesh classify_parts_by_geometry(const Mesh& mesh, const std::array<Eyeball, 2>& eyes,
                                 std::vector<std::string>* notes = nullptr, bool attachments_only = false);
+
+// Eye sockets, once the lid openings are known (src/head/eye_socket_classification.cpp):
+// the skin (kind skin or lid_margin) that each eye's margin loop cuts off from
+// the rest of the face, lying within 12 mm beyond the globe, gets part
+// kEyeSocketPartName, kind canthal: the socket lining of a head whose skin
+// closes over the eye behind the lids (ICT-FaceKit: the eye sockets of its
+// M_BackHead part). Found by flooding the skin across every edge but the
+// margins' from the skin farther than that from both eyes. A head whose lid
+// opening is a boundary loop of the skin (the built-in head) has none. Being
+// joined to the skin, the socket moves as the lid skin does (it is not bound
+// to the margins). `triangles`, when given, receives how many were found.
+Mesh classify_eye_sockets(const Mesh& mesh, const std::array<Eyeball, 2>& eyes,
+                          const std::array<std::array<const std::vector<uint32_t>*, 2>, 2>& margins,
+                          size_t* triangles = nullptr);
 
 }  // namespace palpebra
