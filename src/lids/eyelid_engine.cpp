@@ -7,6 +7,8 @@
 #include <iterator>
 #include <limits>
 
+#include <Eigen/LU>
+
 #include "lid_engine_data.hpp"
 #include "palpebra/eyes/eye_pose.hpp"
 
@@ -138,7 +140,8 @@ Result<EngineData> EngineData::build(const Head& head, LidMethod method) {
       const bool upper = std::find(rig.upper_margin.begin(), rig.upper_margin.end(), a[1]) != rig.upper_margin.end();
       const auto& margin = upper ? rig.upper_margin : rig.lower_margin;
       MarginLerp root{a[1], a[1], 0};
-      std::array<uint32_t, 2> ends{a[1], a[1]};
+      const size_t slot0 = upper ? 0 : rig.upper_margin.size();
+      std::array<uint16_t, 2> slot{uint16_t(slot0), uint16_t(slot0)};
       if (std::find(margin.begin(), margin.end(), a[1]) != margin.end()) {
         float best = std::numeric_limits<float>::infinity();
         const Vec3& p = rest.positions[a[0]];
@@ -149,22 +152,30 @@ Result<EngineData> EngineData::build(const Head& head, LidMethod method) {
           const float t = len2 > 0 ? std::clamp((p - A).dot(ab) / len2, 0.f, 1.f) : 0.f;
           const float d = (A + t * ab - p).squaredNorm();
           if (d < best)
-            best = d, root = {margin[k], margin[k + 1], t},
-            ends = {margin[k > 0 ? k - 1 : k], margin[k + 2 < margin.size() ? k + 2 : k + 1]};
+            best = d, root = {margin[k], margin[k + 1], t}, slot = {uint16_t(slot0 + k), uint16_t(slot0 + k + 1)};
         }
       }
-      Vec3 at, frame[3];
-      const Vec3 offset = rest.positions[a[0]] - ((1 - root.t) * rest.positions[root.a] + root.t * rest.positions[root.b]);
+      const Vec3 at = (1 - root.t) * rest.positions[root.a] + root.t * rest.positions[root.b];
+      const Vec3 offset = rest.positions[a[0]] - at;
+      // Its offset in the interpolated rest frame: F⁻¹ · offset.
       Vec3 local = Vec3::Constant(std::numeric_limits<float>::quiet_NaN());  // NaN: translate only
-      if (margin_frame(rest.positions.data(), L.eyeball.centre, root, ends, at, frame))
-        local = Vec3(offset.dot(frame[0]), offset.dot(frame[1]), offset.dot(frame[2]));
+      if (L.margin_rest_frame.empty()) {
+        L.margin_rest_frame.resize(L.margin_vertices.size());
+        L.upper_slots = rig.upper_margin.size();
+        margin_frames(rest.positions.data(), L.eyeball.centre, L.margin_vertices, L.upper_slots, nullptr,
+                      L.margin_rest_frame.data());
+      }
+      Eigen::Matrix3f F;
+      for (int c = 0; c < 3; ++c)
+        F.col(c) = (1 - root.t) * L.margin_rest_frame[slot[0]][size_t(c)] + root.t * L.margin_rest_frame[slot[1]][size_t(c)];
+      if (std::abs(F.determinant()) > 0.5f) local = F.inverse() * offset;
       if (std::binary_search(rig.canthal.begin(), rig.canthal.end(), a[0])) {
         L.canthal_entry.push_back(uint32_t(L.attached.size()));
         L.canthal_depth.push_back((at - L.eyeball.centre).norm() - (rest.positions[a[0]] - L.eyeball.centre).norm());
       }
       L.attached.push_back(a);
       L.attached_root.push_back(root);
-      L.attached_ends.push_back(ends);
+      L.attached_slot.push_back(slot);
       L.attached_offset.push_back(offset);
       L.attached_local.push_back(local);
     }
@@ -231,34 +242,47 @@ void keep_behind_skin(const EyeLids& L, size_t k, const Vec3& root, Vec3& p) {
 // frame varies smoothly along the margin (interpolated tangents), so a strip
 // turns without twisting.
 void move_attached(const EyeLids& L, Mesh& out) {
+  if (L.attached.empty()) return;
   Vec3* __restrict pos = out.positions.data();
+  // The margin's frames now, once per eye (on the stack: no allocation).
+  std::array<std::array<Vec3, 3>, EyeLids::kMaxMarginVertices> frames;
+  margin_frames(pos, L.eyeball.centre, L.margin_vertices, L.upper_slots, L.margin_rest_frame.data(), frames.data());
   size_t k = 0;
   for (size_t j = 0; j < L.attached.size(); ++j) {
     const MarginLerp& r = L.attached_root[j];
     const Vec3& local = L.attached_local[j];
-    Vec3 root, f[3];
+    const Vec3 root = (1 - r.t) * pos[r.a] + r.t * pos[r.b];
     Vec3 p;
-    if (!std::isnan(local.x()) && margin_frame(pos, L.eyeball.centre, r, L.attached_ends[j], root, f))
-      p = root + local.x() * f[0] + local.y() * f[1] + local.z() * f[2];
-    else
-      p = L.attached_offset[j] + ((1 - r.t) * pos[r.a] + r.t * pos[r.b]), root = p - L.attached_offset[j];
+    if (std::isnan(local.x())) {
+      p = root + L.attached_offset[j];
+    } else {
+      const auto& fa = frames[L.attached_slot[j][0]];
+      const auto& fb = frames[L.attached_slot[j][1]];
+      p = root + (1 - r.t) * (local.x() * fa[0] + local.y() * fa[1] + local.z() * fa[2]) +
+          r.t * (local.x() * fb[0] + local.y() * fb[1] + local.z() * fb[2]);
+    }
     if (k < L.canthal_entry.size() && L.canthal_entry[k] == j) keep_behind_skin(L, k++, root, p);
     pos[L.attached[j][0]] = p;
   }
 }
 
 void move_attached_reference(const EyeLids& L, const Mesh& rest, Mesh& out) {
+  std::vector<std::array<Vec3, 3>> f0(L.margin_vertices.size()), f1(L.margin_vertices.size());
+  margin_frames(rest.positions.data(), L.eyeball.centre, L.margin_vertices, L.upper_slots, nullptr, f0.data());
+  margin_frames(out.positions.data(), L.eyeball.centre, L.margin_vertices, L.upper_slots, f0.data(), f1.data());
   for (size_t j = 0; j < L.attached.size(); ++j) {
     const uint32_t v = L.attached[j][0];
     const MarginLerp& r = L.attached_root[j];
-    Vec3 root0, f0[3], root1, f1[3];
-    const bool turn = margin_frame(rest.positions.data(), L.eyeball.centre, r, L.attached_ends[j], root0, f0) &&
-                      margin_frame(out.positions.data(), L.eyeball.centre, r, L.attached_ends[j], root1, f1);
-    root0 = (1 - r.t) * rest.positions[r.a] + r.t * rest.positions[r.b];
-    root1 = (1 - r.t) * out.positions[r.a] + r.t * out.positions[r.b];
+    const Vec3 root0 = (1 - r.t) * rest.positions[r.a] + r.t * rest.positions[r.b];
+    const Vec3 root1 = (1 - r.t) * out.positions[r.a] + r.t * out.positions[r.b];
     const Vec3 d = rest.positions[v] - root0;
     Vec3 p = root1 + d;
-    if (turn) p = root1 + d.dot(f0[0]) * f1[0] + d.dot(f0[1]) * f1[1] + d.dot(f0[2]) * f1[2];
+    Eigen::Matrix3f F0, F1;
+    for (int c = 0; c < 3; ++c) {
+      F0.col(c) = (1 - r.t) * f0[L.attached_slot[j][0]][size_t(c)] + r.t * f0[L.attached_slot[j][1]][size_t(c)];
+      F1.col(c) = (1 - r.t) * f1[L.attached_slot[j][0]][size_t(c)] + r.t * f1[L.attached_slot[j][1]][size_t(c)];
+    }
+    if (std::abs(F0.determinant()) > 0.5f) p = root1 + F1 * (F0.inverse() * d);
     const auto it = std::lower_bound(L.canthal_entry.begin(), L.canthal_entry.end(), uint32_t(j));
     if (it != L.canthal_entry.end() && *it == j) keep_behind_skin(L, size_t(it - L.canthal_entry.begin()), root1, p);
     out.positions[v] = p;

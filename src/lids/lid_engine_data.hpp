@@ -91,11 +91,15 @@ struct EyeLids {
   std::vector<float> contact_weight;
   std::vector<std::array<uint32_t, 2>> attached;  // (vertex, margin vertex it follows), as the rig gives them
   std::vector<MarginLerp> attached_root;          // per attached vertex: its nearest point on that margin
-  // Per attached vertex: the margin vertices before root.a and after root.b
-  // (the tangents' central differences; the vertex itself at a canthus).
-  std::vector<std::array<uint32_t, 2>> attached_ends;
   std::vector<Vec3> attached_offset;              // per attached vertex: its rest position minus its root's
-  std::vector<Vec3> attached_local;               // the same offset in the root's rest margin frame (T, N, B)
+  // Per attached vertex: its root's margin slots (margin_vertices, below), and
+  // its rest offset in the root's rest margin frame (margin_frames), or NaN
+  // where that frame is degenerate (then it translates).
+  std::vector<std::array<uint16_t, 2>> attached_slot;
+  std::vector<Vec3> attached_local;
+  // The margin's local frame at each margin slot at rest (margin_frames).
+  std::vector<std::array<Vec3, 3>> margin_rest_frame;
+  size_t upper_slots = 0;  // margin_vertices[0, upper_slots) is the upper margin
   // Canthal tissue (rig.canthal): entries of `attached`, and each one's rest
   // depth below its root, |root − centre| − |vertex − centre| (mm).
   std::vector<uint32_t> canthal_entry;
@@ -195,28 +199,38 @@ void build_lid_kernel(const Mesh& rest, LidMethod method, EyeLids& lids);
 void pose_lid_kernel(const EyeLids& lids, LidMethod method, const EyeDrive& drive, double contact, Mesh& out);
 // Its contact stage alone, over the positions `out` holds.
 void contact_lid_kernel(const EyeLids& lids, const EyeDrive& drive, double contact, Mesh& out);
-// The lid margin's local frame at an attached vertex's root (the columns of
-// `frame`): T along the margin (the margin's tangents at root.a and root.b,
-// central differences, interpolated by root.t), N the direction from the eye's
-// centre to the root made orthogonal to T, B = T × N. False where degenerate.
-inline bool margin_frame(const Vec3* pos, const Vec3& centre, const MarginLerp& r, const std::array<uint32_t, 2>& ends,
-                         Vec3& root, Vec3 frame[3]) {
-  root = (1 - r.t) * pos[r.a] + r.t * pos[r.b];
-  const Vec3 T = (1 - r.t) * (pos[r.b] - pos[ends[0]]) + r.t * (pos[ends[1]] - pos[r.a]);
-  const float tl = T.norm();
-  if (!(tl > 1e-6f)) return false;
-  frame[0] = T / tl;
-  const Vec3 n = root - centre;
-  const Vec3 N = n - n.dot(frame[0]) * frame[0];
-  const float nl = N.norm();
-  if (!(nl > 1e-6f)) return false;
-  frame[1] = N / nl;
-  frame[2] = frame[0].cross(frame[1]);
-  return true;
+// The lid margin's local frame at each margin slot, from positions `pos`: T
+// along the margin (central differences within the slot's own margin, one-
+// sided at the canthi), N the direction from the eye's centre to the vertex
+// made orthogonal to T, B = T × N. Where degenerate, the slot's rest frame
+// (`fallback`, when given) or the head's axes. Between two slots an attached
+// vertex uses the frames interpolated by its root's t (frames of neighbouring
+// margin vertices differ by a few degrees, so the interpolation is orthonormal
+// to within a fraction of a per cent, and continuous along the margin).
+inline void margin_frames(const Vec3* pos, const Vec3& centre, const std::vector<uint32_t>& slots, size_t upper_slots,
+                          const std::array<Vec3, 3>* fallback, std::array<Vec3, 3>* frames) {
+  const size_t n = slots.size();
+  for (size_t k = 0; k < n; ++k) {
+    const size_t begin = k < upper_slots ? 0 : upper_slots, end = k < upper_slots ? upper_slots : n;
+    const size_t prev = k > begin ? k - 1 : k, next = k + 1 < end ? k + 1 : k;
+    const Vec3 T = pos[slots[next]] - pos[slots[prev]];
+    const Vec3 r = pos[slots[k]] - centre;
+    const float tl = T.norm();
+    const Vec3 t = tl > 1e-6f ? Vec3(T / tl) : Vec3::UnitX();
+    const Vec3 N = r - r.dot(t) * t;
+    const float nl = N.norm();
+    if (!(tl > 1e-6f && nl > 1e-6f)) {
+      frames[k] = fallback ? fallback[k] : std::array<Vec3, 3>{Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitZ()};
+      continue;
+    }
+    frames[k][0] = t;
+    frames[k][1] = N / nl;
+    frames[k][2] = t.cross(frames[k][1]);
+  }
 }
 // Moves each attached vertex with its root on the margin: lashes and canthal
 // tissue turn rigidly about their root with the margin's local frame
-// (margin_frame; translation where the frame is degenerate), then canthal
+// (margin_frames; translation where it was degenerate at rest), then canthal
 // tissue is kept behind the lid skin: no farther from the eye's centre than
 // its root now is, less its rest depth below it. move_attached_reference
 // computes the same from the rest mesh (the reference the fused pass is tested
