@@ -154,7 +154,11 @@ Result<Calibration> calibrate(const Head& head, const std::vector<LidMethod>& me
       double ku_prev = 0, kl_prev = 0;
       for (size_t i = 0; i < targets.rows.size(); ++i) {
         const CalibrationRow& row = targets.rows[i];
-        double ku = s.thesis_inverse(true, row.upper_mm, ku_prev), kl = s.thesis_inverse(false, row.lower_mm, kl_prev);
+        // A row at rest (0 mm) starts from the rest contraction, 0, which the
+        // solve keeps when it meets the target there: the rest pose is then the
+        // input (issue #17) instead of a solve's residual off it.
+        double ku = s.thesis_inverse(true, row.upper_mm, row.upper_mm == 0 ? 0.0 : ku_prev),
+               kl = s.thesis_inverse(false, row.lower_mm, row.lower_mm == 0 ? 0.0 : kl_prev);
         double ru = 0, rl = 0;
         for (int round = 0; round < 6; ++round) {
           ku = s.solve([&](double k) { return s.measure(row.pitch_deg, k, kl).upper_lid_mm - row.upper_mm; }, ku,

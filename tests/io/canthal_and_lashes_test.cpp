@@ -12,7 +12,8 @@
 // - Lashes turn with their lid margin (eyelid-engine.md, per frame step 5):
 //   in a full blink each lash vertex keeps its distance from its root on the
 //   margin (within 2 % + 0.02 mm) and its angles with the margin's local
-//   tangent and with the direction from the eye's centre (within 3°), while
+//   tangent (interpolated between the tangents at its vertices) and with the
+//   direction from the eye's centre to the root (within 3°), while
 //   the lashes of the middle of the upper lid turn by more than 20° (a
 //   translation would leave them pointing where they did).
 #include <gtest/gtest.h>
@@ -70,8 +71,8 @@ float ray_hit(const Vec3& o, const Vec3& d, const Vec3& a, const Vec3& b, const 
 
 // Vertices of `tissue` in front of the face skin of `sockets` (its skin
 // triangles within 30 mm of the eye's centre) in positions `pos`.
-std::vector<char> in_front(const Mesh& sockets, const std::vector<Vec3>& pos, const Eyeball& eye,
-                           const std::vector<uint32_t>& tissue) {
+std::vector<float> in_front(const Mesh& sockets, const std::vector<Vec3>& pos, const Eyeball& eye,
+                            const std::vector<uint32_t>& tissue) {
   std::vector<uint32_t> skin;
   for (size_t f = 0; f < sockets.triangle_count(); ++f) {
     if (sockets.parts[sockets.part_of(f)].kind != PartKind::skin) continue;
@@ -79,7 +80,7 @@ std::vector<char> in_front(const Mesh& sockets, const std::vector<Vec3>& pos, co
     for (uint32_t v : sockets.triangles[f]) near = near && (pos[v] - eye.centre).norm() < 30.f;
     if (near) skin.push_back(uint32_t(f));
   }
-  std::vector<char> out(tissue.size(), 0);
+  std::vector<float> out(tissue.size(), 0.f);  // how far in front (mm), 0 when behind
   for (size_t i = 0; i < tissue.size(); ++i) {
     const Vec3 q = pos[tissue[i]] - eye.centre;
     const float r = q.norm();
@@ -89,10 +90,7 @@ std::vector<char> in_front(const Mesh& sockets, const std::vector<Vec3>& pos, co
       if (t[0] == tissue[i] || t[1] == tissue[i] || t[2] == tissue[i]) continue;
       if ((pos[t[0]] - eye.centre).normalized().dot(d) < 0.9f) continue;  // far off the ray
       const float hit = ray_hit(eye.centre, d, pos[t[0]], pos[t[1]], pos[t[2]]);
-      if (hit > 0 && hit < r - 0.1f) {
-        out[i] = 1;
-        break;
-      }
+      if (hit > 0) out[i] = std::max(out[i], r - hit);
     }
   }
   return out;
@@ -154,19 +152,29 @@ TEST(CanthalTissue, IctCanthalTissueStaysBehindTheLidSkin) {
       std::vector<uint32_t> tissue = eye.canthal;
       for (uint32_t v = 0; v < sockets.vertex_count(); ++v)
         if (k[v] == PartKind::canthal && (sockets.positions[v] - eye.eyeball.centre).norm() < 30.f) tissue.push_back(v);
-      const std::vector<char> at_rest = in_front(sockets, h->mesh.positions, eye.eyeball, tissue);
+      const size_t bound = eye.canthal.size();  // tissue[0, bound): bound pieces; then the socket
+      const std::vector<float> at_rest = in_front(sockets, h->mesh.positions, eye.eyeball, tissue);
       for (const auto& [pitch, blink] : {std::pair{0.0, 1.0}, std::pair{-35.0, 0.0}, std::pair{-35.0, 1.0}}) {
         Mesh out = h->mesh;
         LidState s;
         s.gaze = Gaze::both(0, pitch);
         s.blink = {blink, blink};
         e->pose(s, out);
-        const std::vector<char> now = in_front(sockets, out.positions, eye.eyeball, tissue);
-        size_t rest_n = 0, new_n = 0;
-        for (size_t i = 0; i < tissue.size(); ++i) rest_n += at_rest[i], new_n += now[i] && !at_rest[i];
+        const std::vector<float> now = in_front(sockets, out.positions, eye.eyeball, tissue);
+        size_t rest_n = 0, new_n = 0, new_bound = 0;
+        float worst = 0;
+        uint32_t worst_v = 0;
+        for (size_t i = 0; i < tissue.size(); ++i) {
+          const bool was = at_rest[i] > 0.1f, is = now[i] > 0.1f;
+          rest_n += was;
+          new_n += is && !was;
+          new_bound += is && !was && i < bound;
+          if (!was && now[i] > worst) worst = now[i], worst_v = tissue[i];
+        }
         std::printf("[ICT, %s, %s eye] pitch %+.0f blink %.0f: %zu of %zu canthal vertices newly in front of the lid "
-                    "skin (%zu at rest)\n",
-                    lid_method_name(m), side_name(Side(side)), pitch, blink, new_n, tissue.size(), rest_n);
+                    "skin (%zu of the %zu bound ones; %zu at rest), the farthest %.2f mm (vertex %u)\n",
+                    lid_method_name(m), side_name(Side(side)), pitch, blink, new_n, tissue.size(), new_bound, bound,
+                    rest_n, worst, worst_v);
         EXPECT_EQ(new_n, 0u) << lid_method_name(m) << " side " << side << " pitch " << pitch << " blink " << blink;
       }
     }
@@ -200,10 +208,15 @@ TEST(LashesTurnWithTheLid, IctFullBlink) {
         const float d = (A + tt * (B - A) - p).squaredNorm();
         if (d < best) best = d, seg = i, t = tt;
       }
+      // The margin's local tangent there: its tangents at the segment's two
+      // vertices (central differences, one-sided at the canthi), interpolated.
       auto frame = [&](const std::vector<Vec3>& P, Vec3& root, Vec3& tangent, Vec3& radial) {
+        const size_t last = margin.size() - 1;
         const Vec3 &A = P[margin[seg]], &B = P[margin[seg + 1]];
+        const Vec3 ta = P[margin[seg + 1]] - P[margin[seg > 0 ? seg - 1 : 0]];
+        const Vec3 tb = P[margin[std::min(seg + 2, last)]] - P[margin[seg]];
         root = (1 - t) * A + t * B;
-        tangent = (B - A).normalized();
+        tangent = ((1 - t) * ta + t * tb).normalized();
         radial = (root - c).normalized();
       };
       Vec3 r0, t0, n0, r1, t1, n1;
