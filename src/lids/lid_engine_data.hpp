@@ -92,6 +92,18 @@ struct EyeLids {
   std::vector<std::array<uint32_t, 2>> attached;  // (vertex, margin vertex it follows), as the rig gives them
   std::vector<MarginLerp> attached_root;          // per attached vertex: its nearest point on that margin
   std::vector<Vec3> attached_offset;              // per attached vertex: its rest position minus its root's
+  // Per attached vertex: its root's margin slots (margin_vertices, below), and
+  // its rest offset in the root's rest margin frame (margin_frames), or NaN
+  // where that frame is degenerate (then it translates).
+  std::vector<std::array<uint16_t, 2>> attached_slot;
+  std::vector<Vec3> attached_local;
+  // The margin's local frame at each margin slot at rest (margin_frames).
+  std::vector<std::array<Vec3, 3>> margin_rest_frame;
+  size_t upper_slots = 0;  // margin_vertices[0, upper_slots) is the upper margin
+  // Canthal tissue (rig.canthal): entries of `attached`, and each one's rest
+  // depth below its root, |root − centre| − |vertex − centre| (mm).
+  std::vector<uint32_t> canthal_entry;
+  std::vector<float> canthal_depth;
   // Margins for the closure stage: upper margin vertices then lower (each sorted
   // medial -> lateral), and per region vertex where its canthal coordinate falls
   // on each margin, as slots into margin_vertices.
@@ -127,10 +139,13 @@ inline float arc_arm(const EyeLids& lids, size_t i) {
 }
 
 // The radial clearance a lid vertex keeps over the turned globe in the contact
-// stage: its rest clearance, and at least contact (1 µm). Skin the head itself
-// puts inside the globe at rest is put on it (lid_globe_contact.cpp).
-constexpr float kContactMm = 1e-3f;
-inline float contact_keep_mm(float rest_clearance_mm) { return std::max(rest_clearance_mm, kContactMm); }
+// stage: its own rest clearance, plus kContactMm so that float rounding (head
+// coordinates of 100 mm carry 8e-6 mm) never leaves it deeper than it rests.
+// Skin the head itself puts inside the globe at rest (a negative clearance)
+// keeps its rest depth and goes no deeper, so the rest pose is the input within
+// 1e-4 mm (lid_globe_contact.cpp).
+constexpr float kContactMm = 3e-5f;
+inline float contact_keep_mm(float rest_clearance_mm) { return rest_clearance_mm + kContactMm; }
 
 struct EngineData {
   LidMethod method = LidMethod::palpebra;
@@ -184,9 +199,42 @@ void build_lid_kernel(const Mesh& rest, LidMethod method, EyeLids& lids);
 void pose_lid_kernel(const EyeLids& lids, LidMethod method, const EyeDrive& drive, double contact, Mesh& out);
 // Its contact stage alone, over the positions `out` holds.
 void contact_lid_kernel(const EyeLids& lids, const EyeDrive& drive, double contact, Mesh& out);
-// Moves each attached vertex (lashes) with its root on the margin (translation):
-// its rest offset from the root plus the root's posed position (move_attached),
-// or rest + (posed root − rest root) as the reference computes it.
+// The lid margin's local frame at each margin slot, from positions `pos`: T
+// along the margin (central differences within the slot's own margin, one-
+// sided at the canthi), N the direction from the eye's centre to the vertex
+// made orthogonal to T, B = T × N. Where degenerate, the slot's rest frame
+// (`fallback`, when given) or the head's axes. Between two slots an attached
+// vertex uses the frames interpolated by its root's t (frames of neighbouring
+// margin vertices differ by a few degrees, so the interpolation is orthonormal
+// to within a fraction of a per cent, and continuous along the margin).
+inline void margin_frames(const Vec3* pos, const Vec3& centre, const std::vector<uint32_t>& slots, size_t upper_slots,
+                          const std::array<Vec3, 3>* fallback, std::array<Vec3, 3>* frames) {
+  const size_t n = slots.size();
+  for (size_t k = 0; k < n; ++k) {
+    const size_t begin = k < upper_slots ? 0 : upper_slots, end = k < upper_slots ? upper_slots : n;
+    const size_t prev = k > begin ? k - 1 : k, next = k + 1 < end ? k + 1 : k;
+    const Vec3 T = pos[slots[next]] - pos[slots[prev]];
+    const Vec3 r = pos[slots[k]] - centre;
+    const float tl = T.norm();
+    const Vec3 t = tl > 1e-6f ? Vec3(T / tl) : Vec3::UnitX();
+    const Vec3 N = r - r.dot(t) * t;
+    const float nl = N.norm();
+    if (!(tl > 1e-6f && nl > 1e-6f)) {
+      frames[k] = fallback ? fallback[k] : std::array<Vec3, 3>{Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitZ()};
+      continue;
+    }
+    frames[k][0] = t;
+    frames[k][1] = N / nl;
+    frames[k][2] = t.cross(frames[k][1]);
+  }
+}
+// Moves each attached vertex with its root on the margin: lashes and canthal
+// tissue turn rigidly about their root with the margin's local frame
+// (margin_frames; translation where it was degenerate at rest), then canthal
+// tissue is kept behind the lid skin: no farther from the eye's centre than
+// its root now is, less its rest depth below it. move_attached_reference
+// computes the same from the rest mesh (the reference the fused pass is tested
+// against).
 void move_attached(const EyeLids& lids, Mesh& out);
 void move_attached_reference(const EyeLids& lids, const Mesh& rest, Mesh& out);
 
