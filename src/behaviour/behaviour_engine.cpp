@@ -65,9 +65,11 @@ BehaviourEngine::BehaviourEngine(const BehaviourSpec& spec, const std::array<Eye
       drift_rng_(stream_seed(spec.seed, 2), 0x64726674ull /* "drft" */),
       blinks_(engine_blink_params(spec), stream_seed(spec.seed, 3)),
       fixational_(spec.fixational, spec.main_sequence, stream_seed(spec.seed, 4)),
-      lids_{LidDynamics(spec.lid), LidDynamics(spec.lid)} {
+      lids_{LidDynamics(spec.lid), LidDynamics(spec.lid)},
+      pupil_(spec.pupil, stream_seed(spec.seed, 5)) {
   for (Eyeball& e : eyes_) e.vertices.clear();
   cyclops_mm_ = 0.5f * (eyes_[0].centre + eyes_[1].centre);
+  ipd_mm_ = static_cast<double>((eyes_[0].centre - eyes_[1].centre).norm());
   Vec3 fwd = eyes_[0].primary_direction + eyes_[1].primary_direction;
   fwd = fwd.norm() > 1e-6f ? fwd.normalized() : Vec3::UnitZ();
   partner_default_ = spec_.partner_mm ? *spec_.partner_mm : Vec3(cyclops_mm_ + 1000.f * fwd);
@@ -346,6 +348,10 @@ FrameState BehaviourEngine::step() {
       for (int l = 0; l < 2; ++l) f.lid_pitch_deg[i][l] += d[2 * i + l];
   }
   f.blink = {b.closure, b.closure};
+  // Pupils (consensual: both the same), narrowing with the smooth convergence.
+  const double convergence = eyes_[0].side == Side::left ? base[1].yaw_deg - base[0].yaw_deg : base[0].yaw_deg - base[1].yaw_deg;
+  const double pupil = pupil_.step(t, near_dioptres(convergence, ipd_mm_));
+  f.pupil_mm = {pupil, pupil};
   // Scheduled expressions (no random draws: the gaze and blink streams are untouched).
   if (!spec_.expressions.empty()) f.expression = expression_at(spec_.expressions, t);
   f.mutual_gaze = program_ == Program::idle && mutual_;

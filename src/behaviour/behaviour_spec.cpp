@@ -93,6 +93,23 @@ Result<void> validate(const BehaviourSpec& s) {
   c.range("gaze_evoked.max_probability", s.gaze_evoked.max_probability, 0, 1);
   c.range("lid_drift.rms_deg", s.lid_drift.rms_deg, 0, 5, " deg");
   c.range("lid_drift.time_constant_s", s.lid_drift.time_constant_s, 0.05, 600, " s");
+  const PupilParams& pu = s.pupil;
+  // Luminance: from starlight (1e-6 cd/m^2) to a sunlit scene (1e6 cd/m^2).
+  c.range("pupil.light_cd_m2", pu.light_cd_m2, 1e-6, 1e6, " cd/m^2");
+  for (size_t i = 0; i < pu.light_steps.size(); ++i) {
+    const std::string f = "pupil.light[" + std::to_string(i) + "]";
+    c.range(f + ".t_s", pu.light_steps[i].t_s, 0, 1e6, " s");
+    c.range(f + ".cd_m2", pu.light_steps[i].cd_m2, 1e-6, 1e6, " cd/m^2");
+    if (i > 0) c.require(pu.light_steps[i].t_s >= pu.light_steps[i - 1].t_s, f + ".t_s: expected steps sorted by time");
+  }
+  c.range("pupil.field_deg", pu.field_deg, 0.1, 180, " deg");
+  c.range("pupil.age_years", pu.age_years, 1, 100, " years");
+  c.range("pupil.latency_s", pu.latency_s, 0, 1, " s");
+  c.range("pupil.constriction_time_constant_s", pu.constriction_time_constant_s, 0.01, 10, " s");
+  c.range("pupil.redilation_time_constant_s", pu.redilation_time_constant_s, 0.01, 30, " s");
+  c.range("pupil.near_mm_per_dioptre", pu.near_mm_per_dioptre, 0, 2, " mm/D");
+  c.range("pupil.hippus_rms_mm", pu.hippus_rms_mm, 0, 1, " mm");
+  c.range("pupil.hippus_time_constant_s", pu.hippus_time_constant_s, 0.05, 10, " s");
   if (s.idle) {
     const IdleGazeParams& p = *s.idle;
     c.range("idle.mutual_interval_mean_s", p.mutual_interval_mean_s, 0.05, 600, " s");

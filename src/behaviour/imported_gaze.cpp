@@ -6,7 +6,11 @@
 namespace palpebra {
 
 ImportedGazeAnimator::ImportedGazeAnimator(const ImportedGazeOptions& o)
-    : o_(o), blinks_(o.blink, o.seed), lids_{LidDynamics(o.lid), LidDynamics(o.lid)} {}
+    : o_(o), blinks_(o.blink, o.seed), lids_{LidDynamics(o.lid), LidDynamics(o.lid)}, pupil_(o.pupil, o.seed) {}
+
+namespace {
+constexpr double kMeanIpdMm = 63;  // adult mean interpupillary distance (docs/physiology.md)
+}
 
 FrameState ImportedGazeAnimator::step(double t, const Gaze& gaze, const std::optional<std::array<double, 2>>& blink) {
   FrameState f;
@@ -31,6 +35,9 @@ FrameState ImportedGazeAnimator::step(double t, const Gaze& gaze, const std::opt
     const double lid = o_.lid_saccades ? lids_[i].step(t, gaze.eye[i].pitch_deg) : gaze.eye[i].pitch_deg;
     f.lid_pitch_deg[i] = {lid, lid};
   }
+  // Convergence: the left eye (+X) turns toward -X for a near point, the right toward +X.
+  const double pupil = pupil_.step(t, near_dioptres(gaze.eye[1].yaw_deg - gaze.eye[0].yaw_deg, kMeanIpdMm));
+  f.pupil_mm = {pupil, pupil};
   return f;
 }
 

@@ -21,6 +21,8 @@
 //                   ms. An eyelid engine that places lids from the eye pitch
 //                   uses this value instead of gaze[eye].pitch_deg; the lag is
 //                   lid_pitch_deg - gaze pitch.
+//   pupil_mm[eye]   pupil diameter (mm): light reflex, near response (from
+//                   the eyes' convergence), hippus (pupil.hpp).
 //   events          BehaviourEvent bits for what started in (previous frame, this frame].
 //
 // Timing: frame n is at t = n / fps. Saccade, blink and microsaccade times are
@@ -63,6 +65,7 @@ struct FrameState {
   uint32_t events = 0;
   bool mutual_gaze = false;  // idle model, looking at the partner (state entered at saccade start)
   Expression expression;     // the spec's scheduled expressions at this frame (docs/expressions.md)
+  std::array<double, 2> pupil_mm{4, 4};  // [eye] pupil diameter (mm; pupil.hpp), from spec.pupil
 };
 
 // The eyelid engine's input (gaze, blink, expression) from a frame.
@@ -134,6 +137,8 @@ class BehaviourEngine {
   BlinkGenerator blinks_;
   FixationalMotion fixational_;
   std::array<LidDynamics, 2> lids_;
+  PupilModel pupil_;
+  double ipd_mm_ = 63;
 
   // Lid drift: OU per [eye][lid] on a 20 Hz grid.
   std::array<double, 4> drift_prev_{}, drift_next_{};

@@ -23,6 +23,7 @@
 #include "palpebra/behaviour/idle_gaze.hpp"
 #include "palpebra/behaviour/lid_dynamics.hpp"
 #include "palpebra/behaviour/main_sequence.hpp"
+#include "palpebra/behaviour/pupil.hpp"
 #include "palpebra/error.hpp"
 #include "palpebra/eyes/gaze.hpp"
 #include "palpebra/expressions/expression_schedule.hpp"
@@ -102,6 +103,7 @@ struct BehaviourSpec {
   LidDriftParams lid_drift;
   std::optional<IdleGazeParams> idle;        // overrides idle_gaze_params(mode) for every mode
   std::vector<ExpressionEvent> expressions;  // FACS expressions over time (docs/expressions.md)
+  PupilParams pupil;                         // light level, light reflex, near response, hippus (pupil.hpp)
 };
 
 // Checks every field; the error names it ("timeline[2].path[1].t_s: ...").

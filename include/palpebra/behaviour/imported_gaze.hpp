@@ -5,7 +5,8 @@
 // behaviour engine does: the lid pitch comes from LidDynamics (lid saccades on
 // the imported eye pitch), and blinks come from the input when it has them,
 // else from a BlinkGenerator (spontaneous blinks at the set rate, with the eye
-// dip added to the imported gaze unless switched off). Deterministic for a seed.
+// dip added to the imported gaze unless switched off); the pupils from
+// PupilModel (pupil.hpp). Deterministic for a seed.
 #pragma once
 
 #include <array>
@@ -21,6 +22,7 @@ struct ImportedGazeOptions {
   BlinkParams blink;          // used only for frames without a blink value
   bool lid_saccades = true;   // off: the lids follow the imported pitch directly
   bool blink_eye_dip = true;  // generated blinks dip the eyes
+  PupilParams pupil;          // light level etc.; near response from the imported convergence
   uint64_t seed = 1;
 };
 
@@ -37,6 +39,7 @@ class ImportedGazeAnimator {
   ImportedGazeOptions o_;
   BlinkGenerator blinks_;
   std::array<LidDynamics, 2> lids_;
+  PupilModel pupil_;
 };
 
 }  // namespace palpebra
