@@ -7,6 +7,9 @@
 
 #include "palpebra/eyes/eye_pose.hpp"
 #include "palpebra/io/gltf_animation.hpp"
+#include <cmath>
+#include <cstdlib>
+
 #include "palpebra/io/livelink_csv.hpp"
 #include "palpebra/io/state_csv.hpp"
 #include "palpebra/lids/lid_measurements.hpp"
@@ -217,10 +220,21 @@ Result<void> write_animation_state_csv(const std::string& path, const Head& head
                                m.upper_lid_mm, m.lower_lid_mm, m.aperture_mm};
       }
       row.expression = f.expression;
+      row.pupil_mm = f.pupil_mm;
       row.events = behaviour_event_names(f.events);
     }
   });
   return io::write_state_csv(path, rows);
+}
+
+Result<std::optional<double>> parse_light_option(const std::string& text) {
+  if (text.empty()) return std::optional<double>();
+  const char* begin = text.c_str();
+  char* end = nullptr;
+  const double v = std::strtod(begin, &end);
+  if (end == begin || *end != '\0' || !std::isfinite(v) || v < 1e-6 || v > 1e6)
+    return Error{"--light '" + text + "': expected a luminance in [1e-06, 1e+06] cd/m^2 (e.g. 100 for a lit room)"};
+  return std::optional<double>(v);
 }
 
 Result<void> write_animation_livelink(const std::string& path, const Animation& anim) {

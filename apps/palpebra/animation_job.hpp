@@ -2,6 +2,7 @@
 // an animated glTF, a video, a state CSV and a Live Link Face CSV out.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,13 @@ struct Animation {
   double fps = 30;
   std::vector<FrameState> frames;
 };
+
+// `--light CD_M2` (animate, demo): the luminance the pupils adapt to, a number
+// in [1e-6, 1e6] cd/m^2 (the range validate() allows for pupil.light_cd_m2);
+// nullopt for "" (not given). The error names the option.
+Result<std::optional<double>> parse_light_option(const std::string& text);
+constexpr const char* kLightHelp =
+    "luminance the pupils adapt to (cd/m^2, 1e-6 to 1e6; overrides the spec's pupil.light_cd_m2; default 100)";
 
 // The engine's input for one frame.
 LidState lid_state_of(const FrameState& frame);

@@ -28,6 +28,7 @@ struct AnimateOptions {
   std::string out, video, frames, csv, livelink_out;
   uint64_t seed = 1;
   double blink_rate = 17;
+  std::string light;       // --light CD_M2 ("" = the spec's, or the default)
   GazeOptions expression;  // --au / --emotion, held over the whole clip
   MorphTolerance fit;      // --fit-rms-mm / --fit-max-mm
 };
@@ -41,7 +42,8 @@ int fail(const std::string& m) {
 // already even, else interpolated linearly), so the glb, the video and the
 // state CSV all follow the input's own timeline; then lid saccades and, without
 // a blink column, generated blinks.
-Result<Animation> from_recording(const std::string& name, const io::GazeRecording& recorded, const AnimateOptions& o) {
+Result<Animation> from_recording(const std::string& name, const io::GazeRecording& recorded, const AnimateOptions& o,
+                                 std::optional<double> light) {
   Result<io::UniformGaze> uniform = io::uniform_gaze_timeline(name, recorded);
   if (!uniform) return uniform.error();
   if (uniform->resampled)
@@ -51,6 +53,7 @@ Result<Animation> from_recording(const std::string& name, const io::GazeRecordin
   ImportedGazeOptions io_options;
   io_options.seed = o.seed;
   io_options.blink.rate_per_min = o.blink_rate;
+  if (light) io_options.pupil.light_cd_m2 = *light;
   ImportedGazeAnimator animator(io_options);
   Animation a;
   a.fps = uniform->fps;
@@ -67,6 +70,8 @@ int run_animate(const AnimateOptions& o) {
   const auto method = parse_lid_method(o.method);
   if (!method) return fail("--method '" + o.method + "': unknown method; expected one of " + lid_method_list());
   if (!(o.blink_rate >= 0 && o.blink_rate <= 120)) return fail("--blink-rate: expected blinks per minute in [0, 120]");
+  Result<std::optional<double>> light = parse_light_option(o.light);
+  if (!light) return fail(light.error().message);
   Result<Expression> held = expression_from(o.expression);
   if (!held) return fail(held.error().message);
   Result<Head> head = load_head(o.head);
@@ -76,6 +81,7 @@ int run_animate(const AnimateOptions& o) {
   if (!o.spec.empty()) {
     Result<BehaviourSpec> spec = io::load_behaviour_spec(o.spec);
     if (!spec) return fail(spec.error().message);
+    if (*light) spec->pupil.light_cd_m2 = **light;
     Result<std::vector<FrameState>> frames = simulate(*spec, head->rig.eyeballs());
     if (!frames) return fail(o.spec + ": " + frames.error().message);
     anim.fps = spec->fps;
@@ -83,7 +89,7 @@ int run_animate(const AnimateOptions& o) {
   } else if (!o.gaze.empty()) {
     Result<io::GazeRecording> rec = io::read_gaze_csv(o.gaze);
     if (!rec) return fail(rec.error().message);
-    Result<Animation> a = from_recording(o.gaze, *rec, o);
+    Result<Animation> a = from_recording(o.gaze, *rec, o, *light);
     if (!a) return fail(a.error().message);
     anim = std::move(*a);
   } else {
@@ -106,7 +112,7 @@ int run_animate(const AnimateOptions& o) {
                    "palpebra animate: %s: gaze held through %zu blink span%s (the tracker's blink dip; "
                    "--livelink-blink-dip keep keeps it)\n",
                    o.livelink.c_str(), gaze.held_blinks, gaze.held_blinks == 1 ? "" : "s");
-    Result<Animation> a = from_recording(o.livelink, gaze.recording, o);
+    Result<Animation> a = from_recording(o.livelink, gaze.recording, o, *light);
     if (!a) return fail(a.error().message);
     anim = std::move(*a);
   }
@@ -184,6 +190,7 @@ void add_animate_command(CLI::App& app, Runner& run) {
   sub->add_option("--seed", o->seed, "seed for generated blinks on recorded gaze")->capture_default_str();
   sub->add_option("--blink-rate", o->blink_rate, "blinks per minute added to recorded gaze without a blink column")
       ->capture_default_str();
+  sub->add_option("--light", o->light, kLightHelp);
   sub->add_option("--out", o->out, "animated glTF (.glb)");
   sub->add_option("--fit-rms-mm", o->fit.rms_mm,
                   "morph-basis fit tolerance, RMS over the lid region (mm); the .glb export fails when missed")

@@ -20,6 +20,8 @@ struct DemoOptions {
   bool no_video = false;
   double fps = 30;
   uint64_t seed = 7;
+  double light_cd_m2 = 100;  // --light (parsed and checked in run_demo)
+  std::string light;
 };
 
 int fail(const std::string& m) {
@@ -34,6 +36,7 @@ BehaviourSpec demo_spec(const DemoOptions& o) {
   s.duration_s = 10;
   s.fps = o.fps;
   s.seed = o.seed;
+  s.pupil.light_cd_m2 = o.light_cd_m2;
   s.mode = GazeMode::listening;
   auto fixate = [](double t, Vec3 p) {
     TargetEvent e;
@@ -60,7 +63,11 @@ BehaviourSpec demo_spec(const DemoOptions& o) {
   return s;
 }
 
-int run_demo(const DemoOptions& o) {
+int run_demo(const DemoOptions& options) {
+  DemoOptions o = options;
+  Result<std::optional<double>> light = parse_light_option(o.light);
+  if (!light) return fail(light.error().message);
+  if (*light) o.light_cd_m2 = **light;
   const auto method = parse_lid_method(o.method);
   if (!method) return fail("--method '" + o.method + "': unknown method; expected one of " + lid_method_list());
   std::error_code ec;
@@ -100,6 +107,7 @@ void add_demo_command(CLI::App& app, Runner& run) {
   sub->add_option("--method", o->method, "lid method: " + lid_method_list())->capture_default_str();
   sub->add_option("--fps", o->fps, "frames per second")->capture_default_str()->check(CLI::Range(1.0, 240.0));
   sub->add_option("--seed", o->seed, "seed of the idle gaze and blinks")->capture_default_str();
+  sub->add_option("--light", o->light, kLightHelp);
   sub->add_flag("--no-video", o->no_video, "skip demo.mp4");
   sub->callback([o, &run] { run = [o] { return run_demo(*o); }; });
 }

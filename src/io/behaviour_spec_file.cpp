@@ -308,7 +308,7 @@ class Reader {
     only(root, "",
          {"duration_s", "fps", "seed", "mode", "partner_mm", "timeline", "blink_times_s", "switches", "limits",
           "main_sequence", "saccade_skew", "blink", "lid", "fixational", "pursuit", "gaze_evoked", "lid_drift",
-          "idle", "expression"});
+          "idle", "expression", "pupil"});
     number(root, "", "duration_s", s.duration_s);
     number(root, "", "fps", s.fps);
     if (const Value* v = find(root, "seed")) {
@@ -414,6 +414,7 @@ class Reader {
       number(t, "lid_drift", "rms_deg", s.lid_drift.rms_deg);
       number(t, "lid_drift", "time_constant_s", s.lid_drift.time_constant_s);
     }
+    if (const Value* v = find(root, "pupil")) pupil(*v, s.pupil);
     if (const Value* v = find(root, "idle")) {
       const Value& t = table(*v, "idle");
       // Starts from the mode's parameters; the file overrides some.
@@ -446,6 +447,37 @@ class Reader {
       for (size_t i = 0; i < v->array.size(); ++i) s.expressions.push_back(expression(v->array[i], i));
     }
     return s;
+  }
+
+  // [pupil]: the light level (light_cd_m2, and [[pupil.light]] steps {t_s, cd_m2})
+  // and the pupil model's constants (behaviour/pupil.hpp); ranges in validate().
+  void pupil(const Value& v, PupilParams& p) const {
+    const Value& t = table(v, "pupil");
+    only(t, "pupil", {"light_cd_m2", "light", "field_deg", "age_years", "latency_s", "constriction_time_constant_s",
+                      "redilation_time_constant_s", "near_mm_per_dioptre", "hippus_rms_mm", "hippus_time_constant_s"});
+    number(t, "pupil", "light_cd_m2", p.light_cd_m2);
+    number(t, "pupil", "field_deg", p.field_deg);
+    number(t, "pupil", "age_years", p.age_years);
+    number(t, "pupil", "latency_s", p.latency_s);
+    number(t, "pupil", "constriction_time_constant_s", p.constriction_time_constant_s);
+    number(t, "pupil", "redilation_time_constant_s", p.redilation_time_constant_s);
+    number(t, "pupil", "near_mm_per_dioptre", p.near_mm_per_dioptre);
+    number(t, "pupil", "hippus_rms_mm", p.hippus_rms_mm);
+    number(t, "pupil", "hippus_time_constant_s", p.hippus_time_constant_s);
+    if (const Value* l = find(t, "light")) {
+      if (l->type != Value::Type::array) fail(*l, "pupil.light", "expected an array of {t_s, cd_m2} steps");
+      for (size_t i = 0; i < l->array.size(); ++i) {
+        const std::string f = "pupil.light[" + std::to_string(i) + "]";
+        const Value& e = table(l->array[i], f);
+        only(e, f, {"t_s", "cd_m2"});
+        if (!find(e, "t_s")) fail(e, f, "missing t_s (when the light changes, s)");
+        if (!find(e, "cd_m2")) fail(e, f, "missing cd_m2 (the luminance from t_s on, cd/m^2)");
+        LightStep step;
+        number(e, f, "t_s", step.t_s);
+        number(e, f, "cd_m2", step.cd_m2);
+        p.light_steps.push_back(step);
+      }
+    }
   }
 
   // [[expression]]: t_s, emotion (+ intensity) and/or au, onset_s, hold_s, offset_s.

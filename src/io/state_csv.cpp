@@ -16,7 +16,7 @@ Result<void> write_state_csv(const std::filesystem::path& path, const std::vecto
         out << ',' << e << '_' << c;
     for (const char* side : {"left", "right"})
       for (ActionUnit au : kAllActionUnits) out << ',' << side << "_au" << action_unit_number(au);
-    out << ",events\n";
+    out << ",left_pupil_mm,right_pupil_mm,events\n";
     char buf[64];
     for (const StateRow& r : rows) {
       std::snprintf(buf, sizeof buf, "%.6f", r.t_s);
@@ -31,6 +31,10 @@ Result<void> write_state_csv(const std::filesystem::path& path, const std::vecto
           std::snprintf(buf, sizeof buf, ",%.6f", r.expression.at(au, side));
           out << buf;
         }
+      for (double d : r.pupil_mm) {
+        std::snprintf(buf, sizeof buf, ",%.6f", d);
+        out << buf;
+      }
       out << ',' << r.events << '\n';
     }
     return {};

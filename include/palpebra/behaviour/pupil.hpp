@@ -19,7 +19,7 @@
 // TOG 28(4), give a latency of a few hundred ms), then approaches the new
 // steady diameter as a first-order lag whose time constant depends on the
 // direction: constriction is fast (constriction_time_constant_s 0.3 s: 95 %
-// within about a second of the step) and redilation slow
+// done 3 tau after the latency, 1.15 s after the step, "within about a second") and redilation slow
 // (redilation_time_constant_s 1.5 s: over seconds), as both sources describe:
 //   target(t) = clamp(D_U(L(t - latency)) - near(t), min_mm, max_mm)
 //   dD/dt     = (target - D) / tau,  tau = tau_c if target < D else tau_d

@@ -5,6 +5,7 @@
 // per side (left, right) the expression's action-unit intensities in [0, 1]
 // (left_au1, left_au2, left_au4, left_au5, left_au6, left_au7, left_au9,
 // left_au43, left_au45, left_au46, then right_au1 ...; docs/expressions.md),
+// then left_pupil_mm and right_pupil_mm (pupil diameter, behaviour/pupil.hpp),
 // then events ("saccade|blink", empty when nothing started in that frame).
 #pragma once
 
@@ -26,6 +27,7 @@ struct StateRow {
   };
   std::array<Eye, 2> eyes;  // left, right
   Expression expression;    // the frame's action units, per side
+  std::array<double, 2> pupil_mm{4, 4};  // left, right pupil diameter (mm)
   std::string events;
 };
 
