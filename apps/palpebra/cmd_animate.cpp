@@ -190,7 +190,7 @@ void add_animate_command(CLI::App& app, Runner& run) {
   sub->add_option("--seed", o->seed, "seed for generated blinks on recorded gaze")->capture_default_str();
   sub->add_option("--blink-rate", o->blink_rate, "blinks per minute added to recorded gaze without a blink column")
       ->capture_default_str();
-  sub->add_option("--light", o->light, kLightHelp);
+  sub->add_option("--light", o->light, kLightHelp)->type_name("CD_M2");
   sub->add_option("--out", o->out, "animated glTF (.glb)");
   sub->add_option("--fit-rms-mm", o->fit.rms_mm,
                   "morph-basis fit tolerance, RMS over the lid region (mm); the .glb export fails when missed")

@@ -107,7 +107,7 @@ void add_demo_command(CLI::App& app, Runner& run) {
   sub->add_option("--method", o->method, "lid method: " + lid_method_list())->capture_default_str();
   sub->add_option("--fps", o->fps, "frames per second")->capture_default_str()->check(CLI::Range(1.0, 240.0));
   sub->add_option("--seed", o->seed, "seed of the idle gaze and blinks")->capture_default_str();
-  sub->add_option("--light", o->light, kLightHelp);
+  sub->add_option("--light", o->light, kLightHelp)->type_name("CD_M2");
   sub->add_flag("--no-video", o->no_video, "skip demo.mp4");
   sub->callback([o, &run] { run = [o] { return run_demo(*o); }; });
 }
