@@ -4,8 +4,8 @@
 # release and debug run every suite in full, the hour-long soak included. asan
 # (AddressSanitizer + UBSan, CI's second stage) runs every unit suite in full and
 # the CLI suite and the soak in their short form (PALPEBRA_TEST_SHORT=1,
-# tests/short_mode.hpp: every third bad-input case, the demo at 10 fps, a
-# 20-degree fold grid in evaluate, 3 minutes of soak).
+# tests/short_mode.hpp: every third bad-input case, the demo at 10 fps, 3
+# minutes of soak).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 preset=${1:-release}
