@@ -128,8 +128,12 @@ void expect_same_globes(const Head& cut, const std::string& what, bool pose) {
             const EyeMeasurement m = measure_eye(h.mesh, out, h.rig.eyes[e], s.gaze.eye[e], clearance);
             EXPECT_GE(m.min_clearance_mm, 0.0) << what << " eye " << e << " yaw " << yaw << " pitch " << pitch
                                                << " blink " << blink;
-            if (blink == 0 && yaw == 0 && pitch == 0) EXPECT_GT(m.aperture_mm, 5.0) << what;
-            if (blink == 1) EXPECT_LT(m.aperture_mm, 0.5) << what << " yaw " << yaw << " pitch " << pitch;
+            if (blink == 0 && yaw == 0 && pitch == 0) {
+              EXPECT_GT(m.aperture_mm, 5.0) << what;
+            }
+            if (blink == 1) {
+              EXPECT_LT(m.aperture_mm, 0.5) << what << " yaw " << yaw << " pitch " << pitch;
+            }
           }
     }
   }
