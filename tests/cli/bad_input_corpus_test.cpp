@@ -17,6 +17,7 @@
 namespace fs = std::filesystem;
 using palpebra::test::cli_scratch;
 using palpebra::test::run_cli;
+using palpebra::test::shell_quoted;
 
 namespace {
 struct Case {
