@@ -71,7 +71,10 @@ void solve_expression_lids(const Head& head, EngineData& data) {
     const EyeCalibration& t = data.tables[size_t(e)];
     L.k_primary_upper = contraction_at(t.upper, 0);
     L.k_primary_lower = contraction_at(t.lower, 0);
-    const MarginPoint mu = margin_midpoint(head.mesh, rig, true), ml = margin_midpoint(head.mesh, rig, false);
+    // On the visible lid edge, where the calibration and the measurements take
+    // the lids (issue #17): the AUs' millimetres are the same millimetres.
+    const MarginPoint mu = visible_margin_midpoint(head.mesh, rig, true),
+                      ml = visible_margin_midpoint(head.mesh, rig, false);
     EyeDrive d;
     d.angles = EyeAngles{0, 0};
     d.gaze = eye_gaze_direction(rig.eyeball, d.angles);

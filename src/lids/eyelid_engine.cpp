@@ -169,9 +169,15 @@ Result<EngineData> EngineData::build(const Head& head, LidMethod method) {
       // Its offset in the interpolated rest frame: F⁻¹ · offset.
       Vec3 local = Vec3::Constant(std::numeric_limits<float>::quiet_NaN());  // NaN: translate only
       if (L.margin_rest_frame.empty()) {
-        L.margin_rest_frame.resize(L.margin_vertices.size());
+        L.attach_margin_vertices = rig.upper_margin;
+        L.attach_margin_vertices.insert(L.attach_margin_vertices.end(), rig.lower_margin.begin(), rig.lower_margin.end());
+        if (L.attach_margin_vertices.size() > EyeLids::kMaxMarginVertices)
+          return Error{std::string("rig, ") + side_name(Side(e)) + " eye: the margins have " +
+                       std::to_string(L.attach_margin_vertices.size()) + " vertices; at most " +
+                       std::to_string(EyeLids::kMaxMarginVertices) + " are supported"};
+        L.margin_rest_frame.resize(L.attach_margin_vertices.size());
         L.upper_slots = rig.upper_margin.size();
-        margin_frames(rest.positions.data(), L.eyeball.centre, L.margin_vertices, L.upper_slots, nullptr,
+        margin_frames(rest.positions.data(), L.eyeball.centre, L.attach_margin_vertices, L.upper_slots, nullptr,
                       L.margin_rest_frame.data());
       }
       Eigen::Matrix3f F;
@@ -255,7 +261,8 @@ void move_attached(const EyeLids& L, Mesh& out) {
   Vec3* __restrict pos = out.positions.data();
   // The margin's frames now, once per eye (on the stack: no allocation).
   std::array<std::array<Vec3, 3>, EyeLids::kMaxMarginVertices> frames;
-  margin_frames(pos, L.eyeball.centre, L.margin_vertices, L.upper_slots, L.margin_rest_frame.data(), frames.data());
+  margin_frames(pos, L.eyeball.centre, L.attach_margin_vertices, L.upper_slots, L.margin_rest_frame.data(),
+                frames.data());
   size_t k = 0;
   for (size_t j = 0; j < L.attached.size(); ++j) {
     const MarginLerp& r = L.attached_root[j];
@@ -276,9 +283,9 @@ void move_attached(const EyeLids& L, Mesh& out) {
 }
 
 void move_attached_reference(const EyeLids& L, const Mesh& rest, Mesh& out) {
-  std::vector<std::array<Vec3, 3>> f0(L.margin_vertices.size()), f1(L.margin_vertices.size());
-  margin_frames(rest.positions.data(), L.eyeball.centre, L.margin_vertices, L.upper_slots, nullptr, f0.data());
-  margin_frames(out.positions.data(), L.eyeball.centre, L.margin_vertices, L.upper_slots, f0.data(), f1.data());
+  std::vector<std::array<Vec3, 3>> f0(L.attach_margin_vertices.size()), f1(L.attach_margin_vertices.size());
+  margin_frames(rest.positions.data(), L.eyeball.centre, L.attach_margin_vertices, L.upper_slots, nullptr, f0.data());
+  margin_frames(out.positions.data(), L.eyeball.centre, L.attach_margin_vertices, L.upper_slots, f0.data(), f1.data());
   for (size_t j = 0; j < L.attached.size(); ++j) {
     const uint32_t v = L.attached[j][0];
     const MarginLerp& r = L.attached_root[j];

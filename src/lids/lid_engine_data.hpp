@@ -92,14 +92,18 @@ struct EyeLids {
   std::vector<std::array<uint32_t, 2>> attached;  // (vertex, margin vertex it follows), as the rig gives them
   std::vector<MarginLerp> attached_root;          // per attached vertex: its nearest point on that margin
   std::vector<Vec3> attached_offset;              // per attached vertex: its rest position minus its root's
-  // Per attached vertex: its root's margin slots (margin_vertices, below), and
-  // its rest offset in the root's rest margin frame (margin_frames), or NaN
+  // Per attached vertex: its root's slots in attach_margin_vertices (below),
+  // and its rest offset in the root's rest margin frame (margin_frames), or NaN
   // where that frame is degenerate (then it translates).
   std::vector<std::array<uint16_t, 2>> attached_slot;
   std::vector<Vec3> attached_local;
-  // The margin's local frame at each margin slot at rest (margin_frames).
+  // The margin rows the attached parts are bound to, as the rig binds them:
+  // the upper then the lower boundary row (the closure's margin_vertices,
+  // below, are the visible edge, which may be another loop).
+  std::vector<uint32_t> attach_margin_vertices;
+  // The margin's local frame at each of those slots at rest (margin_frames).
   std::vector<std::array<Vec3, 3>> margin_rest_frame;
-  size_t upper_slots = 0;  // margin_vertices[0, upper_slots) is the upper margin
+  size_t upper_slots = 0;  // attach_margin_vertices[0, upper_slots) is the upper row
   // Canthal tissue (rig.canthal): entries of `attached`, and each one's rest
   // depth below its root, |root − centre| − |vertex − centre| (mm).
   std::vector<uint32_t> canthal_entry;

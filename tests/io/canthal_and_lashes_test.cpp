@@ -190,15 +190,30 @@ TEST(CanthalTissue, IctCanthalTissueStaysBehindTheLidSkin) {
           const uint32_t v = eye.attached[j][0];
           if (!std::binary_search(eye.canthal.begin(), eye.canthal.end(), v)) continue;
           const uint32_t mv = eye.attached[j][1];
-          // Against its margin vertex (the root lies on the margin next to it):
-          // how much farther out than at rest, relative to that vertex's change.
-          const double rest_gap = double((h->mesh.positions[mv] - c).norm() - (h->mesh.positions[v] - c).norm());
-          const double now_gap = double((out.positions[mv] - c).norm() - (out.positions[v] - c).norm());
+          // Against its root, the nearest point of its margin polyline at rest
+          // (as move_attached roots it): how much farther out than at rest,
+          // relative to that root's change.
+          const bool upper = std::find(eye.upper_margin.begin(), eye.upper_margin.end(), mv) != eye.upper_margin.end();
+          const auto& margin = upper ? eye.upper_margin : eye.lower_margin;
+          size_t seg = 0;
+          float t = 0, best = 1e30f;
+          for (size_t i = 0; i + 1 < margin.size(); ++i) {
+            const Vec3 &A = h->mesh.positions[margin[i]], &B = h->mesh.positions[margin[i + 1]];
+            const float tt = std::clamp((h->mesh.positions[v] - A).dot(B - A) / (B - A).squaredNorm(), 0.f, 1.f);
+            const float d = (A + tt * (B - A) - h->mesh.positions[v]).squaredNorm();
+            if (d < best) best = d, seg = i, t = tt;
+          }
+          auto root_of = [&](const Mesh& M) {
+            if (margin.size() < 2) return M.positions[mv];
+            return Vec3((1 - t) * M.positions[margin[seg]] + t * M.positions[margin[seg + 1]]);
+          };
+          const double rest_gap = double((root_of(h->mesh) - c).norm() - (h->mesh.positions[v] - c).norm());
+          const double now_gap = double((root_of(out) - c).norm() - (out.positions[v] - c).norm());
           worst_out = std::max(worst_out, rest_gap - now_gap);
         }
-        std::printf("    bound canthal tissue: at most %.3f mm farther out, relative to its margin vertex, than at rest\n",
+        std::printf("    bound canthal tissue: at most %.3f mm farther out, relative to its margin root, than at rest\n",
                     worst_out);
-        EXPECT_LE(worst_out, 0.5) << lid_method_name(m) << " side " << side << " pitch " << pitch << " blink " << blink;
+        EXPECT_LE(worst_out, 1e-3) << lid_method_name(m) << " side " << side << " pitch " << pitch << " blink " << blink;
       }
     }
   }
