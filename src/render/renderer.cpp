@@ -64,6 +64,7 @@ struct Renderer::Impl {
   // A black disc closing a whole-globe iris's own pupil hole (pupil_plug.hpp).
   std::array<ShapeRange, 2> plug{};
   std::array<PupilPlug, 2> plug_size{};
+  std::array<float, 2> measured_pupil{1.75f, 1.75f};  // set_mesh's pupil radii (set_pupil_radii's floor)
 
   GLint loc(GLuint program, const char* name) const { return glGetUniformLocation(program, name); }
 
@@ -253,6 +254,7 @@ void Renderer::Impl::set_eye_shading(const Mesh& mesh) {
   for (int e = 0; e < 2; ++e) {
     eyes[e] = shading[e].shade;
     plug_size[e] = shading[e].plug;
+    measured_pupil[e] = eyes[e].pupil_radius;
   }
 }
 
@@ -308,6 +310,19 @@ void Renderer::set_eye_gaze(const Gaze& gaze) {
   }
 }
 
+void Renderer::set_pupil_radii(const std::array<float, 2>& radius_mm) {
+  for (int e = 0; e < 2; ++e) impl_->eyes[e].pupil_radius = std::max(radius_mm[e], impl_->measured_pupil[e]);
+}
+
+std::array<DrawnEye, 2> Renderer::drawn_eyes() const {
+  std::array<DrawnEye, 2> out;
+  for (int e = 0; e < 2; ++e) {
+    const EyeShade& s = impl_->eyes[e];
+    out[e] = {s.centre, s.axis, s.up, s.radius, s.limbus_radius, s.iris_radius, s.pupil_radius, impl_->measured_pupil[e]};
+  }
+  return out;
+}
+
 void Renderer::draw_scene(const Camera& camera, float aspect) {
   Impl& m = *impl_;
   glDisable(GL_DEPTH_TEST);
@@ -335,6 +350,12 @@ void Renderer::draw_scene(const Camera& camera, float aspect) {
                               (to_cam * 1.0f + up * 0.1f + right * 0.9f).normalized(),
                               (-to_cam * 0.9f + up * 0.6f + right * 0.3f).normalized()};
   std::array<Vec3, 3> cols = {Vec3(1.05f, 0.98f, 0.90f), Vec3(0.30f, 0.33f, 0.38f), Vec3(0.35f, 0.35f, 0.38f)};
+  if (has_lighting_)  // set_lighting: the same frame, the caller's directions and colours
+    for (int i = 0; i < 3; ++i) {
+      const Vec3& d = lighting_.direction[size_t(i)];
+      dirs[size_t(i)] = (right * d.x() + up * d.y() + to_cam * d.z()).normalized();
+      cols[size_t(i)] = lighting_.colour[size_t(i)];
+    }
   const Vec3 skin = srgb_to_linear(look_.skin_colour), iris = srgb_to_linear(look_.iris_colour);
   std::array<Vec3, 2> centre, axis, eye_up;
   std::array<float, 2> radius, limbus, iris_r, pupil_r;

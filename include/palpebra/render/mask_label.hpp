@@ -22,6 +22,7 @@ enum class MaskLabel : uint8_t {
   lid_margin = 5,
   lashes = 6,
   other = 7,
+  canthal = 8,  // canthal tissue: caruncle, tear line, socket lining (PartKind::canthal)
 };
 
 // The label a part kind writes (cornea: none, it is see-through).
@@ -31,7 +32,8 @@ const char* mask_label_name(MaskLabel label);
 // Number of pixels of a 1-channel mask with this label.
 size_t count_label(const Image& mask, MaskLabel label);
 // A false-colour RGB picture of a mask, for people (background black, skin tan,
-// sclera white, iris blue, pupil red, lid margin orange, lashes green, other grey).
+// sclera white, iris blue, pupil red, lid margin orange, lashes green, other grey,
+// canthal pink).
 Image colourise_mask(const Image& mask);
 
 }  // namespace palpebra::render

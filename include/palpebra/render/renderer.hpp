@@ -39,6 +39,7 @@
 #include "palpebra/head/head_rig.hpp"
 #include "palpebra/render/camera.hpp"
 #include "palpebra/render/image.hpp"
+#include "palpebra/render/lighting.hpp"
 
 namespace palpebra::render {
 
@@ -64,6 +65,16 @@ struct Viewport {
 };
 
 // What the last update_vertices sent, for tests and benchmarks.
+// One eye as the renderer draws it (set_mesh measures it, set_eye_gaze turns it):
+// the globe's centre and radius, its current optical axis and up, the limbus,
+// iris and pupil radii about that axis (mm, head frame), and the smallest pupil
+// radius it can draw (the mesh's own pupil).
+struct DrawnEye {
+  Vec3 centre = Vec3::Zero();
+  Vec3 axis = Vec3::UnitZ(), up = Vec3::UnitY();
+  float radius = 12, limbus_radius = 5.75f, iris_radius = 6, pupil_radius = 1.75f, min_pupil_radius = 1.75f;
+};
+
 struct UploadStats {
   size_t vertices = 0;  // vertices sent
   size_t runs = 0;      // glBufferSubData calls
@@ -100,6 +111,14 @@ class Renderer {
   // Each eye's line of sight, for the iris pattern, limbus and highlights.
   void set_eye_gaze(const Gaze& gaze);
   void set_look(const Look& look) { look_ = look; }
+  // The three lights for the next images (lighting.hpp); unset: the default rig.
+  void set_lighting(const Lighting& lighting) { lighting_ = lighting; has_lighting_ = true; }
+  void clear_lighting() { has_lighting_ = false; }
+  // Each eye's drawn pupil radius (mm), from the next image on, until set_mesh
+  // measures the mesh again; each is kept at least the mesh's own pupil.
+  void set_pupil_radii(const std::array<float, 2>& radius_mm);
+  // Both eyes as drawn now (index by Side).
+  std::array<DrawnEye, 2> drawn_eyes() const;
   const Look& look() const { return look_; }
 
   // Renders offscreen (multisampled, resolved) and reads back an RGB image.
@@ -128,6 +147,8 @@ class Renderer {
   std::unique_ptr<Impl> impl_;
   int width_ = 0, height_ = 0;
   Look look_;
+  Lighting lighting_;
+  bool has_lighting_ = false;
   UploadStats upload_;
 };
 
