@@ -100,3 +100,8 @@ if(TARGET palpebra_viewer)
     message(STATUS "xvfb-run not found: the viewer test is skipped")
   endif()
 endif()
+# The dataset's sampling and label geometry (src/dataset), and `palpebra dataset` end to end.
+if(TARGET palpebra_render)
+  find_package(nlohmann_json 3 REQUIRED)
+  palpebra_test_area(dataset palpebra palpebra_render palpebra_io nlohmann_json::nlohmann_json)
+endif()

@@ -56,20 +56,38 @@ Result<void> write_sample(const fs::path& dir, uint64_t index, const std::vector
 }
 
 bool sample_complete(const fs::path& dir, uint64_t index) {
-  const fs::path rec = dir / (sample_stem(index) + ".json");
+  bool has_record = false;
+  return check_sample(dir, index, has_record).empty() && has_record;
+}
+
+std::vector<std::string> check_sample(const fs::path& dir, uint64_t index, bool& has_record) {
+  std::vector<std::string> problems;
+  const std::string stem = sample_stem(index);
+  const fs::path rec = dir / (stem + ".json");
   std::error_code ec;
-  if (!fs::is_regular_file(rec, ec)) return false;
+  has_record = fs::exists(rec, ec);
+  if (!has_record) return {stem + ": no record"};
   Result<ordered_json> j = read_json(rec);
-  if (!j || !j->is_object() || j->value("format", "") != kDatasetFormat || !j->contains("index") ||
-      !(*j)["index"].is_number_unsigned() || (*j)["index"].get<uint64_t>() != index || !j->contains("files") ||
-      !(*j)["files"].is_array())
-    return false;
+  if (!j || !j->is_object() || j->value("format", "") != kDatasetFormat || !j->contains("files") ||
+      !(*j)["files"].is_array() || j->value("index", uint64_t(-1)) != index)
+    return {stem + ".json: not a valid record for sample " + std::to_string(index)};
   for (const auto& f : (*j)["files"]) {
-    if (!f.is_object() || !f.contains("path") || !f["path"].is_string() || !f.contains("bytes")) return false;
-    const fs::path p = dir / f["path"].get<std::string>();
-    if (!fs::is_regular_file(p, ec) || fs::file_size(p, ec) != f["bytes"].get<uint64_t>()) return false;
+    if (!f.is_object() || !f.contains("path") || !f["path"].is_string() || !f.contains("bytes") ||
+        !f["bytes"].is_number_unsigned() || !f.contains("sha256") || !f["sha256"].is_string()) {
+      problems.push_back(stem + ".json: a file entry without path, bytes and sha256");
+      continue;
+    }
+    const std::string path = f["path"].get<std::string>();
+    std::string bytes;
+    if (!fs::is_regular_file(dir / path, ec) || !read_text(dir / path, bytes))
+      problems.push_back(path + ": missing (listed by " + stem + ".json)");
+    else if (bytes.size() != f["bytes"].get<uint64_t>())
+      problems.push_back(path + ": " + std::to_string(bytes.size()) + " bytes, the record says " +
+                         std::to_string(f["bytes"].get<uint64_t>()));
+    else if (sha256_hex(bytes) != f["sha256"].get<std::string>())
+      problems.push_back(path + ": sha256 differs from the record");
   }
-  return true;
+  return problems;
 }
 
 void remove_stale_temporaries(const fs::path& dir, const std::function<bool(uint64_t)>& owned) {
@@ -131,40 +149,11 @@ Result<VerifyReport> verify_dataset(const fs::path& dir) {
   VerifyReport report;
   std::error_code ec;
   for (uint64_t i = 0; i < count; ++i) {
-    const std::string stem = sample_stem(i);
-    const fs::path rec = dir / (stem + ".json");
-    if (!fs::exists(rec, ec)) {
-      report.missing.push_back(stem + ": no record");
-      continue;
-    }
-    Result<ordered_json> j = read_json(rec);
-    if (!j || !j->is_object() || !j->contains("files") || !(*j)["files"].is_array() ||
-        j->value("index", uint64_t(-1)) != i) {
-      report.damaged.push_back(stem + ".json: not a valid record for sample " + std::to_string(i));
-      continue;
-    }
-    bool ok = true;
-    for (const auto& f : (*j)["files"]) {
-      const std::string path = f.value("path", "");
-      std::string bytes;
-      if (path.empty() || !f.contains("bytes") || !f.contains("sha256")) {
-        report.damaged.push_back(stem + ".json: a file entry without path, bytes and sha256");
-        ok = false;
-        continue;
-      }
-      if (!fs::exists(dir / path, ec) || !read_text(dir / path, bytes)) {
-        report.damaged.push_back(path + ": missing (listed by " + stem + ".json)");
-        ok = false;
-      } else if (bytes.size() != f["bytes"].get<uint64_t>()) {
-        report.damaged.push_back(path + ": " + std::to_string(bytes.size()) + " bytes, the record says " +
-                                 std::to_string(f["bytes"].get<uint64_t>()));
-        ok = false;
-      } else if (sha256_hex(bytes) != f["sha256"].get<std::string>()) {
-        report.damaged.push_back(path + ": sha256 differs from the record");
-        ok = false;
-      }
-    }
-    if (ok) ++report.complete;
+    bool has_record = false;
+    std::vector<std::string> problems = check_sample(dir, i, has_record);
+    if (!has_record) report.missing.insert(report.missing.end(), problems.begin(), problems.end());
+    else if (!problems.empty()) report.damaged.insert(report.damaged.end(), problems.begin(), problems.end());
+    else ++report.complete;
   }
   return report;
 }

@@ -31,8 +31,11 @@ Result<void> write_sample(const std::filesystem::path& dir, uint64_t index, cons
                           nlohmann::ordered_json record);
 
 // Whether sample `index` is complete: its record parses, names this index and
-// every file it lists exists with the listed size (the hashes are --verify's).
+// every file it lists exists with the listed size and SHA-256.
 bool sample_complete(const std::filesystem::path& dir, uint64_t index);
+// What is wrong with sample `index` (empty: complete); has_record says whether
+// its record exists at all (else the sample is missing rather than damaged).
+std::vector<std::string> check_sample(const std::filesystem::path& dir, uint64_t index, bool& has_record);
 
 // Removes temporary files that a killed writer left for the samples `owned` says are this shard's.
 void remove_stale_temporaries(const std::filesystem::path& dir, const std::function<bool(uint64_t)>& owned);
