@@ -234,7 +234,9 @@ Result<DatasetFrame> FrameRenderer::render(const dataset::SampleVariation& v, co
   const render::Image mask = renderer_.render_mask(cam);
   out.camera = dataset::PinholeCamera::from_pose(pose, renderer_.width(), renderer_.height());
   for (int e = 0; e < 2; ++e) {
-    const double iris_r = std::min(drawn[size_t(e)].limbus_radius, drawn[size_t(e)].iris_radius);
+    // The iris shows where the sclera gives way to it: the renderer cuts the
+    // sclera 0.05 mm inside the iris radius (shaders.cpp, both passes).
+    const double iris_r = drawn[size_t(e)].iris_radius - 0.05;
     out.eyes[size_t(e)] = dataset::label_eye(posed_, h.head.rig, h.labels, Side(e), state.gaze.eye[size_t(e)], iris_r,
                                              drawn[size_t(e)].pupil_radius, out.camera);
     refine_with_mask(out.eyes[size_t(e)], mask);

@@ -7,7 +7,8 @@
 //                     16 points each spaced evenly by arc length, from the
 //                     medial canthus ([0]) to the lateral canthus ([15])
 //   iris              32 points on the limbus, the visible edge of the iris:
-//                     the circle of radius iris_radius_mm about the eye's
+//                     the circle of radius iris_radius_mm (where the drawn sclera gives way
+//                     to the iris) about the eye's
 //                     turned optical axis where it meets the globe's surface,
 //                     counter-clockwise from the eye's up as seen from the front
 //   pupil_centre,     the pupil's centre and 32 points on its edge, a circle of
