@@ -5,8 +5,9 @@
 # Groups:
 #   demo    build the `palpebra` command line and run `palpebra demo`
 #           (toolchain, core, formats, headless renderer, video, compiler cache)
-#   test    demo + the viewer, GoogleTest, Google Benchmark, Xvfb, gnuplot and
-#           the glTF validator: everything `scripts/test.sh` builds and runs
+#   test    demo + the viewer, GoogleTest, Google Benchmark, Xvfb, gnuplot,
+#           Slurm and munge, python3-yaml and the glTF validator: everything
+#           `scripts/test.sh` builds and runs
 #   fuzz    clang with libFuzzer and the sanitizer runtimes (scripts/fuzz.sh)
 #   all     every group above
 # Idempotent: packages already present are skipped, so running it again is cheap.
@@ -21,8 +22,8 @@ demo_packages=(
   build-essential cmake ninja-build pkg-config ccache
   # core library
   libeigen3-dev
-  # file formats and command line
-  libcli11-dev nlohmann-json3-dev libtomlplusplus-dev libtinygltf-dev libstb-dev libtbb-dev
+  # file formats and command line (libssl-dev: SHA-256 of the dataset's files)
+  libcli11-dev nlohmann-json3-dev libtomlplusplus-dev libtinygltf-dev libstb-dev libtbb-dev libssl-dev
   # headless renderer (EGL, Mesa's llvmpipe), its font, and video
   libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri fonts-dejavu-core ffmpeg
 )
@@ -34,6 +35,10 @@ test_packages=(
   libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth gnuplot-nox
   # glTF validator (npm)
   nodejs
+  # a single-node Slurm cluster for the dataset job-array test (tests/slurm)
+  slurm-wlm munge
+  # the k8s manifest's shape check parses YAML (tests/dataset)
+  python3-yaml
 )
 fuzz_packages=(clang libclang-rt-14-dev)
 

@@ -16,6 +16,9 @@ preset=${1:-release}
 # The glTF validation tests fail (rather than skip) when install-deps.sh could
 # not install the Khronos validator into tools/.
 export PALPEBRA_REQUIRE_GLTF_VALIDATOR=${PALPEBRA_REQUIRE_GLTF_VALIDATOR:-1}
+# The Slurm job-array test (tests/slurm, ctest label slurm) fails rather than
+# skips when install-deps.sh could not install slurm-wlm and munge.
+export PALPEBRA_REQUIRE_SLURM=${PALPEBRA_REQUIRE_SLURM:-1}
 if [ "$preset" = asan ] && [ -z "${PALPEBRA_ASAN_ALL:-}" ]; then
   export PALPEBRA_TEST_SHORT=${PALPEBRA_TEST_SHORT:-1}
   bash scripts/build.sh asan test_geometry test_eyes test_muscles test_lids test_behaviour test_fuzz test_soak

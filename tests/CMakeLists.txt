@@ -105,3 +105,10 @@ if(TARGET palpebra_render)
   find_package(nlohmann_json 3 REQUIRED)
   palpebra_test_area(dataset palpebra palpebra_render palpebra_io nlohmann_json::nlohmann_json)
 endif()
+# A real single-node Slurm cluster runs `palpebra dataset` as a job array
+# (deploy/slurm/dataset.sbatch): it skips (77) without Slurm, and fails then
+# under PALPEBRA_REQUIRE_SLURM=1 (scripts/test.sh).
+add_test(NAME slurm_dataset_array
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_dataset_test.sh $<TARGET_FILE:palpebra_cli>
+                 ${PROJECT_SOURCE_DIR}/deploy/slurm/dataset.sbatch)
+set_tests_properties(slurm_dataset_array PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 300)
