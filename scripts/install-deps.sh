@@ -37,7 +37,7 @@ test_packages=(
   nodejs
   # a single-node Slurm cluster for the dataset job-array test (tests/slurm)
   slurm-wlm munge
-  # the k8s manifest's shape check parses YAML (tests/dataset)
+  # the k8s manifest's shape check parses YAML (tests/deploy)
   python3-yaml
 )
 fuzz_packages=(clang libclang-rt-14-dev)

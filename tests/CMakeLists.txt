@@ -112,3 +112,14 @@ add_test(NAME slurm_dataset_array
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_dataset_test.sh $<TARGET_FILE:palpebra_cli>
                  ${PROJECT_SOURCE_DIR}/deploy/slurm/dataset.sbatch)
 set_tests_properties(slurm_dataset_array PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 300)
+# The shape of the Kubernetes manifest, the Containerfile and the sbatch script
+# (tests/deploy; Debian's python3 with python3-yaml, else it skips with 77).
+find_program(PALPEBRA_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT PALPEBRA_SYSTEM_PYTHON)
+  find_program(PALPEBRA_SYSTEM_PYTHON python3)
+endif()
+if(PALPEBRA_SYSTEM_PYTHON)
+  add_test(NAME deploy_recipes_shape
+           COMMAND ${PALPEBRA_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/deploy/deploy_shape_test.py ${PROJECT_SOURCE_DIR})
+  set_tests_properties(deploy_recipes_shape PROPERTIES LABELS deploy SKIP_RETURN_CODE 77 TIMEOUT 60)
+endif()
