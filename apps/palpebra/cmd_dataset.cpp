@@ -32,6 +32,7 @@ struct DatasetOptions {
   std::string shard = "0/1";
   std::string out;
   std::string verify;
+  int msaa = 4;
 };
 
 int fail(const std::string& m) {
@@ -61,6 +62,7 @@ ordered_json manifest_of(const DatasetOptions& o, const HeadCache& heads, const 
   m["height_px"] = size[1];
   m["camera"] = o.camera;
   m["method"] = "palpebra";
+  m["msaa"] = o.msaa;
   if (o.sequence_s > 0) m["sequence"] = {{"seconds", o.sequence_s}, {"fps", o.fps}};
   else m["sequence"] = nullptr;
   ordered_json hs = ordered_json::array();
@@ -201,6 +203,7 @@ int run_dataset(const DatasetOptions& o) {
     }
     if (!renderer) {
       render::RendererOptions ro;
+      ro.msaa_samples = o.msaa;
       Result<std::unique_ptr<render::Renderer>> r = render::Renderer::create_headless((*size)[0], (*size)[1], ro);
       if (!r) return fail(r.error().message);
       renderer = std::move(*r);
@@ -233,6 +236,9 @@ void add_dataset_command(CLI::App& app, Runner& run) {
   sub->add_option("--fps", o->fps, "frames per second of the clips")->capture_default_str()->check(CLI::Range(1.0, 240.0));
   sub->add_option("--seed", o->seed, "dataset seed: sample i depends only on (seed, i)")->capture_default_str();
   sub->add_option("--shard", o->shard, "this process's share I/N: samples i with i mod N = I")->capture_default_str();
+  sub->add_option("--msaa", o->msaa, "multisamples per pixel of the images (1: none, faster; the masks never have any)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 16));
   sub->add_option("--out", o->out, "output folder (re-running skips complete samples)");
   sub->add_option("--verify", o->verify, "check every record of the dataset in DIR against its files")->type_name("DIR");
   sub->callback([o, &run] { run = [o] { return run_dataset(*o); }; });
