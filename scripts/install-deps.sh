@@ -6,7 +6,7 @@
 #   demo    build the `palpebra` command line and run `palpebra demo`
 #           (toolchain, core, formats, headless renderer, video, compiler cache)
 #   test    demo + the viewer, GoogleTest, Google Benchmark, Xvfb, gnuplot,
-#           Slurm and munge, python3-yaml and the glTF validator: everything
+#           Slurm and munge, python3-yaml and -numpy, and the glTF validator: everything
 #           `scripts/test.sh` builds and runs
 #   fuzz    clang with libFuzzer and the sanitizer runtimes (scripts/fuzz.sh)
 #   all     every group above
@@ -37,8 +37,9 @@ test_packages=(
   nodejs
   # a single-node Slurm cluster for the dataset job-array test (tests/slurm)
   slurm-wlm munge
-  # the k8s manifest's shape check parses YAML (tests/deploy)
-  python3-yaml
+  # the k8s manifest's shape check parses YAML, the dataset's loader example
+  # runs on numpy (tests/deploy)
+  python3-yaml python3-numpy
 )
 fuzz_packages=(clang libclang-rt-14-dev)
 

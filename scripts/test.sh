@@ -19,7 +19,8 @@ export PALPEBRA_REQUIRE_GLTF_VALIDATOR=${PALPEBRA_REQUIRE_GLTF_VALIDATOR:-1}
 # The Slurm job-array test (tests/slurm, ctest label slurm) fails rather than
 # skips when install-deps.sh could not install slurm-wlm and munge.
 export PALPEBRA_REQUIRE_SLURM=${PALPEBRA_REQUIRE_SLURM:-1}
-# ... and the deploy recipes' shape check (tests/deploy) when python3-yaml is missing.
+# ... and the deploy recipes' shape check and the dataset's Python loader
+# (tests/deploy) when python3-yaml or python3-numpy is missing.
 export PALPEBRA_REQUIRE_PYYAML=${PALPEBRA_REQUIRE_PYYAML:-1}
 if [ "$preset" = asan ] && [ -z "${PALPEBRA_ASAN_ALL:-}" ]; then
   export PALPEBRA_TEST_SHORT=${PALPEBRA_TEST_SHORT:-1}

@@ -122,4 +122,8 @@ if(PALPEBRA_SYSTEM_PYTHON)
   add_test(NAME deploy_recipes_shape
            COMMAND ${PALPEBRA_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/deploy/deploy_shape_test.py ${PROJECT_SOURCE_DIR})
   set_tests_properties(deploy_recipes_shape PROPERTIES LABELS deploy SKIP_RETURN_CODE 77 TIMEOUT 60)
+  add_test(NAME dataset_python_example
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/deploy/python_example_test.sh $<TARGET_FILE:palpebra_cli>
+                   ${PALPEBRA_SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(dataset_python_example PROPERTIES LABELS deploy SKIP_RETURN_CODE 77 TIMEOUT 120)
 endif()

@@ -16,6 +16,7 @@
 #include <optional>
 #include <nlohmann/json.hpp>
 #include <thread>
+#include <tuple>
 #include <unistd.h>
 
 #include "animation_job.hpp"
@@ -28,6 +29,7 @@
 #include "palpebra/render/frame_upload.hpp"
 #include "palpebra/render/renderer.hpp"
 #include "soak_jitter.hpp"
+#include "dataset_rate.hpp"
 
 namespace palpebra::cli {
 
@@ -124,6 +126,8 @@ struct BenchRun {
   std::string ratio_head;
   double behaviour_x = 0;
   std::vector<Target> targets;
+  // `palpebra dataset` (160x96 eye crops, 640x480 faces)
+  std::vector<DatasetRate> dataset;
 };
 
 void progress(const std::string& s) { std::fprintf(stderr, "palpebra bench: %s\n", s.c_str()); }
@@ -303,6 +307,24 @@ void time_soak_jitter(const BenchOptions& o, BenchRun& run) {
   else run.notes.push_back("soak jitter skipped: " + jitter.error().message);
 }
 
+// `palpebra dataset`'s rate: eye crops (160x96, left-eye camera) and faces
+// (640x480, face camera) of the bench's main head, images, masks, labels and
+// records written, per core of CPU time.
+void time_dataset(const BenchOptions& o, BenchRun& run) {
+  if (!o.render) return;
+  const std::string head = run.heads.front()->name == "ict" ? "default" : "builtin";
+  for (const auto& [size, camera, n] : {std::tuple{"160x96", "left-eye", o.quick ? 4 : 60},
+                                        std::tuple{"640x480", "face", o.quick ? 2 : 15}}) {
+    progress(std::string("timing palpebra dataset at ") + size);
+    Result<DatasetRate> r = measure_dataset_rate(head, size, camera, n);
+    if (!r) {
+      run.notes.push_back(std::string("dataset ") + size + " skipped: " + r.error().message);
+      continue;
+    }
+    run.dataset.push_back(*r);
+  }
+}
+
 // The ratios (same run) per head, and the targets they are held to.
 void compute_targets(const BenchOptions& o, BenchRun& run) {
   const std::vector<TimedCase>& cases = run.cases;
@@ -330,6 +352,8 @@ void compute_targets(const BenchOptions& o, BenchRun& run) {
   targets.push_back({"behaviour engine x real time", "builtin", run.behaviour_x, 1e5});
   if (run.jitter)
     targets.push_back({"soak frame max / median (CPU time)", main_head.name, run.jitter->cpu.max_over_median(), 10, true});
+  for (const DatasetRate& d : run.dataset)
+    if (d.size == "160x96") targets.push_back({"dataset images/s per core, 160x96", d.head, d.images_per_s_per_core(), 50});
   if (ratio_head != "ict") run.notes.push_back("the dense and naive targets are for the ICT head; shown on the built-in head");
 }
 
@@ -373,6 +397,16 @@ void print_report(const BenchOptions& o, const BenchRun& run) {
       std::printf("soak jitter (%s): %lld frames of behaviour + pose: median %.0f ns, p99 %.0f ns, max %.0f ns "
                   "(max/median %.2f)\n",
                   clock, run.jitter->frames, t.median_ns, t.p99_ns, t.max_ns, t.max_over_median());
+  for (const DatasetRate& d : run.dataset) {
+    std::printf("dataset %s (%s camera, %s head): %.1f images/s per core (%.1f ms CPU, %.1f ms wall per image, %d images)\n",
+                d.size.c_str(), d.camera.c_str(), d.head.c_str(), d.images_per_s_per_core(), 1e3 * d.cpu_s_per_image,
+                1e3 * d.wall_s_per_image, d.images);
+    if (d.size == "160x96") {
+      const double per_core = d.images_per_s_per_core();
+      std::printf("  1M eye crops: %.1f h on one 2-core machine, %.1f min on a 100-node array of 2-core machines\n",
+                  1e6 / (2 * per_core) / 3600, 1e6 / (200 * per_core) / 60);
+    }
+  }
   std::printf("\nratios (same run):\n");
   for (const auto& [head, r] : run.ratio)
     std::printf("  %-12s palpebra/memcpy %.2f   dense/palpebra %.2f   naive-waters/palpebra %.1f\n", head.c_str(),
@@ -422,6 +456,22 @@ bool write_json(const BenchOptions& o, const BenchRun& run) {
                 {"touched", c.touched},    {"heads", crowd_heads},
                 {"threads", o.threads},    {"head_frames_per_s", c.hfps}};
   j["behaviour"] = {{"realtime_x", run.behaviour_x}};
+  if (!run.dataset.empty()) {
+    nlohmann::ordered_json d;
+    d["head"] = run.dataset.front().head;
+    d["msaa"] = 4;
+    for (const DatasetRate& r : run.dataset) {
+      d["images_per_s_" + r.size] = r.images_per_s_per_core();
+      d["cpu_ms_per_image_" + r.size] = 1e3 * r.cpu_s_per_image;
+      d["wall_ms_per_image_" + r.size] = 1e3 * r.wall_s_per_image;
+      d["images_timed_" + r.size] = r.images;
+      if (r.size == "160x96") {
+        d["hours_for_1m_160x96_one_2_core_machine"] = 1e6 / (2 * r.images_per_s_per_core()) / 3600;
+        d["hours_for_1m_160x96_100_nodes_2_cores"] = 1e6 / (200 * r.images_per_s_per_core()) / 3600;
+      }
+    }
+    j["dataset"] = d;
+  }
   if (run.jitter) {
     const SoakJitter& jitter = *run.jitter;
     j["soak_jitter"] = {{"head", main_head.name},
@@ -470,6 +520,7 @@ int run_bench(const BenchOptions& o) {
   if (!time_frame_cases(o, run)) return 1;
   if (!time_crowds(o, run)) return 1;
   time_soak_jitter(o, run);
+  time_dataset(o, run);
   compute_targets(o, run);
   print_report(o, run);
   return write_json(o, run) ? 0 : 1;

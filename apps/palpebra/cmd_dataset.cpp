@@ -1,153 +1,18 @@
 // `palpebra dataset`: labelled synthetic eye images (or clips), deterministic by
 // sample, sharded and restartable, and `--verify DIR` (docs/dataset.md).
-#include <charconv>
 #include <cstdio>
-#include <filesystem>
 
 #include "commands.hpp"
-#include "dataset_frame.hpp"
-#include "dataset_heads.hpp"
+#include "dataset_job.hpp"
 #include "dataset_store.hpp"
-#include "palpebra/behaviour/behaviour_engine.hpp"
-#include "palpebra/dataset/sample_seed.hpp"
-#include "palpebra/render/mask_label.hpp"
-#include "render_options.hpp"
 
 namespace palpebra::cli {
 
-namespace fs = std::filesystem;
-using nlohmann::ordered_json;
-
 namespace {
-
-struct DatasetOptions {
-  HeadOptions head;
-  std::string heads_file;
-  uint64_t count = 0;
-  std::string size = "160x96";
-  std::string camera = "left-eye";
-  double sequence_s = 0;
-  double fps = 30;
-  uint64_t seed = 1;
-  std::string shard = "0/1";
-  std::string out;
-  std::string verify;
-  int msaa = 4;
-};
 
 int fail(const std::string& m) {
   std::fprintf(stderr, "palpebra dataset: error: %s\n", m.c_str());
   return 1;
-}
-
-Result<std::array<uint64_t, 2>> parse_shard(const std::string& s) {
-  const size_t slash = s.find('/');
-  uint64_t i = 0, n = 0;
-  if (slash != std::string::npos) {
-    auto a = std::from_chars(s.data(), s.data() + slash, i);
-    auto b = std::from_chars(s.data() + slash + 1, s.data() + s.size(), n);
-    if (a.ec == std::errc() && a.ptr == s.data() + slash && b.ec == std::errc() && b.ptr == s.data() + s.size() &&
-        n >= 1 && i < n)
-      return std::array<uint64_t, 2>{i, n};
-  }
-  return Error{"--shard '" + s + "': expected I/N with 0 <= I < N, e.g. 0/4"};
-}
-
-ordered_json manifest_of(const DatasetOptions& o, const HeadCache& heads, const std::array<int, 2>& size) {
-  ordered_json m;
-  m["format"] = kDatasetFormat;
-  m["count"] = o.count;
-  m["seed"] = o.seed;
-  m["width_px"] = size[0];
-  m["height_px"] = size[1];
-  m["camera"] = o.camera;
-  m["method"] = "palpebra";
-  m["msaa"] = o.msaa;
-  if (o.sequence_s > 0) m["sequence"] = {{"seconds", o.sequence_s}, {"fps", o.fps}};
-  else m["sequence"] = nullptr;
-  ordered_json hs = ordered_json::array();
-  for (size_t i = 0; i < heads.size(); ++i) hs.push_back(heads.entry(i).name);
-  m["heads"] = hs;
-  ordered_json labels = ordered_json::object();
-  for (int l = 0; l <= int(render::MaskLabel::canthal); ++l) labels[render::mask_label_name(render::MaskLabel(l))] = l;
-  m["mask_labels"] = labels;
-  m["units"] = {{"length", "mm"}, {"angle", "deg"}, {"image", "px"}, {"time", "s"}};
-  return m;
-}
-
-ordered_json sample_header(const DatasetOptions& o, const dataset::SampleVariation& v, const HeadCache& heads,
-                           const char* kind) {
-  ordered_json r;
-  r["format"] = kDatasetFormat;
-  r["index"] = v.index;
-  r["seed"] = o.seed;
-  r["kind"] = kind;
-  r["head"] = {{"index", v.head}, {"name", heads.entry(size_t(v.head)).name}};
-  r["method"] = "palpebra";
-  r["variation"] = variation_json(v);
-  return r;
-}
-
-Result<void> make_still(const DatasetOptions& o, const fs::path& dir, FrameRenderer& frames, HeadCache& heads,
-                        const dataset::SampleVariation& v) {
-  Result<LidState> state = frames.still_state(v);
-  if (!state) return state.error();
-  Result<DatasetFrame> f = frames.render(v, *state, {v.pupil_diameter_mm, v.pupil_diameter_mm});
-  if (!f) return f.error();
-  const std::string stem = sample_stem(v.index);
-  ordered_json r = sample_header(o, v, heads, "image");
-  for (auto it = f->labels.begin(); it != f->labels.end(); ++it) r[it.key()] = it.value();
-  std::vector<SampleFile> files = {{stem + ".png", "image", std::move(f->image_png)},
-                                   {stem + ".mask.png", "mask", std::move(f->mask_png)}};
-  return write_sample(dir, v.index, files, std::move(r));
-}
-
-// A clip: the behaviour engine (idle gaze with saccades on the main sequence,
-// blinks, lid saccades, pupil) seeded by the sample, a frame record per frame.
-Result<void> make_clip(const DatasetOptions& o, const fs::path& dir, FrameRenderer& frames, HeadCache& heads,
-                       const dataset::SampleVariation& v) {
-  Result<LoadedHead*> h = heads.get(size_t(v.head));
-  if (!h) return h.error();
-  BehaviourSpec spec;
-  spec.duration_s = o.sequence_s;
-  spec.fps = o.fps;
-  spec.seed = dataset::sample_stream(o.seed, v.index, dataset::SamplePurpose::behaviour).next_u32();
-  spec.mode = GazeMode::listening;
-  Result<BehaviourEngine> engine = BehaviourEngine::create(spec, (*h)->head.rig.eyeballs());
-  if (!engine) return engine.error();
-  const std::string stem = sample_stem(v.index);
-  std::vector<SampleFile> files;
-  ordered_json frame_list = ordered_json::array();
-  for (int n = 0; !engine->done(); ++n) {
-    const FrameState fs_ = engine->step();
-    LidState s = to_lid_state(fs_);
-    s.expression = combine_expressions(s.expression, v.expression);
-    if (Result<LidState> ok = validate_lid_state(s); !ok) return ok.error();
-    Result<DatasetFrame> f = frames.render(v, s, fs_.pupil_mm);
-    if (!f) return f.error();
-    char name[32];
-    std::snprintf(name, sizeof name, "/%05d", n);
-    const std::string fstem = stem + name;
-    ordered_json fr;
-    fr["format"] = kDatasetFormat;
-    fr["index"] = v.index;
-    fr["frame"] = n;
-    fr["t_s"] = rounded(fs_.t_s, 6);
-    fr["events"] = behaviour_event_names(fs_.events);
-    fr["image"] = fstem + ".png";
-    fr["mask"] = fstem + ".mask.png";
-    for (auto it = f->labels.begin(); it != f->labels.end(); ++it) fr[it.key()] = it.value();
-    files.push_back({fstem + ".png", "image", std::move(f->image_png)});
-    files.push_back({fstem + ".mask.png", "mask", std::move(f->mask_png)});
-    files.push_back({fstem + ".json", "frame_record", fr.dump() + "\n"});
-    frame_list.push_back({{"frame", n}, {"t_s", rounded(fs_.t_s, 6)}, {"record", fstem + ".json"}});
-  }
-  ordered_json r = sample_header(o, v, heads, "clip");
-  r["fps"] = o.fps;
-  r["seconds"] = o.sequence_s;
-  r["behaviour_seed"] = spec.seed;
-  r["frames"] = frame_list;
-  return write_sample(dir, v.index, files, std::move(r));
 }
 
 int run_verify(const std::string& dir) {
@@ -162,61 +27,11 @@ int run_verify(const std::string& dir) {
 
 int run_dataset(const DatasetOptions& o) {
   if (!o.verify.empty()) return run_verify(o.verify);
-  if (o.out.empty()) return fail("--out DIR is required (or --verify DIR)");
-  if (o.count == 0) return fail("--count: expected a number of samples >= 1");
-  if (o.sequence_s < 0) return fail("--sequence: expected a duration in seconds > 0");
-  Result<std::array<int, 2>> size = parse_size(o.size);
-  if (!size) return fail(size.error().message);
-  Result<std::array<uint64_t, 2>> shard = parse_shard(o.shard);
-  if (!shard) return fail(shard.error().message);
-  std::vector<DatasetHead> list;
-  if (!o.heads_file.empty()) {
-    Result<std::vector<DatasetHead>> read = read_heads_file(o.heads_file);
-    if (!read) return fail(read.error().message);
-    list = std::move(*read);
-  } else {
-    list.push_back({o.head, o.head.head});
-  }
-  HeadCache heads(std::move(list));
-  {
-    bool known = false;
-    for (const std::string& n : render::camera_names()) known = known || n == o.camera;
-    if (!known || o.camera == "three-quarter")
-      return fail("--camera '" + o.camera + "': expected left-eye, eyes or face");
-  }
-  const fs::path dir(o.out);
-  std::error_code ec;
-  fs::create_directories(dir / "samples", ec);
-  if (ec) return fail(o.out + ": cannot create the output folder: " + ec.message());
-  if (Result<void> m = write_or_check_manifest(dir, manifest_of(o, heads, *size)); !m) return fail(m.error().message);
-  const uint64_t I = (*shard)[0], N = (*shard)[1];
-  auto owned = [&](uint64_t i) { return i % N == I && i < o.count; };
-  remove_stale_temporaries(dir, owned);
-
-  std::unique_ptr<render::Renderer> renderer;
-  std::unique_ptr<FrameRenderer> frames;
-  uint64_t made = 0, skipped = 0;
-  for (uint64_t i = I; i < o.count; i += N) {
-    if (sample_complete(dir, i)) {
-      ++skipped;
-      continue;
-    }
-    if (!renderer) {
-      render::RendererOptions ro;
-      ro.msaa_samples = o.msaa;
-      Result<std::unique_ptr<render::Renderer>> r = render::Renderer::create_headless((*size)[0], (*size)[1], ro);
-      if (!r) return fail(r.error().message);
-      renderer = std::move(*r);
-      frames = std::make_unique<FrameRenderer>(*renderer, heads, o.camera);
-    }
-    const dataset::SampleVariation v = dataset::draw_sample_variation(o.seed, i, int(heads.size()));
-    Result<void> ok = o.sequence_s > 0 ? make_clip(o, dir, *frames, heads, v) : make_still(o, dir, *frames, heads, v);
-    if (!ok) return fail("sample " + std::to_string(i) + ": " + ok.error().message);
-    ++made;
-  }
-  std::fprintf(stderr, "palpebra dataset: shard %llu/%llu: wrote %llu samples, %llu already complete, in %s\n",
-               static_cast<unsigned long long>(I), static_cast<unsigned long long>(N),
-               static_cast<unsigned long long>(made), static_cast<unsigned long long>(skipped), o.out.c_str());
+  Result<DatasetJobStats> stats = run_dataset_job(o);
+  if (!stats) return fail(stats.error().message);
+  std::fprintf(stderr, "palpebra dataset: shard %s: wrote %llu samples, %llu already complete, in %s\n", o.shard.c_str(),
+               static_cast<unsigned long long>(stats->made), static_cast<unsigned long long>(stats->skipped),
+               o.out.c_str());
   return 0;
 }
 

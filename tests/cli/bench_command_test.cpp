@@ -54,6 +54,11 @@ TEST(BenchCommand, QuickJsonHasTheStableKeysForEveryCase) {
   EXPECT_EQ(j["crowd_drive"]["mode"], "drive");
   EXPECT_TRUE(j["crowd_drive"]["head_frames_per_s"].is_number());
   EXPECT_TRUE(j["behaviour"]["realtime_x"].is_number());
+  // `palpebra dataset`'s rate per core, eye crops and faces (issue 22 item 5).
+  for (const char* k : {"images_per_s_160x96", "images_per_s_640x480", "hours_for_1m_160x96_one_2_core_machine"}) {
+    ASSERT_TRUE(j["dataset"][k].is_number()) << "dataset." << k;
+    EXPECT_GT(j["dataset"][k].get<double>(), 0) << "dataset." << k;
+  }
   // The soak/jitter case (issue #10: no frame over 10x the median, measured here;
   // the un-prefixed keys are thread CPU time, wall_* wall time).
   for (const char* k : {"frames", "median_ns", "p99_ns", "max_ns", "max_over_median", "wall_max_over_median"})
