@@ -312,7 +312,10 @@ void time_soak_jitter(const BenchOptions& o, BenchRun& run) {
 // records written, per core of CPU time.
 void time_dataset(const BenchOptions& o, BenchRun& run) {
   if (!o.render) return;
-  const std::string head = run.heads.front()->name == "ict" ? "default" : "builtin";
+  // The shipped scanned head when the bench has it (`--head default`), else the built-in head.
+  bool ict = false;
+  for (const auto& h : run.heads) ict = ict || h->name == "ict";
+  const std::string head = ict ? "default" : "builtin";
   for (const auto& [size, camera, n] : {std::tuple{"160x96", "left-eye", o.quick ? 4 : 60},
                                         std::tuple{"640x480", "face", o.quick ? 2 : 15}}) {
     progress(std::string("timing palpebra dataset at ") + size);

@@ -1,6 +1,9 @@
 #include "dataset_job.hpp"
 
+#include <sys/resource.h>
+
 #include <charconv>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 
@@ -19,6 +22,13 @@ namespace fs = std::filesystem;
 using nlohmann::ordered_json;
 
 namespace {
+
+double process_cpu_s() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+double wall_s() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
 Result<std::array<uint64_t, 2>> parse_shard(const std::string& s) {
   const size_t slash = s.find('/');
@@ -169,6 +179,7 @@ Result<DatasetJobStats> run_dataset_job(const DatasetOptions& o) {
   DatasetJobStats stats;
   uint64_t& made = stats.made;
   uint64_t& skipped = stats.skipped;
+  double cpu0 = 0, wall0 = 0;
   for (uint64_t i = I; i < o.count; i += N) {
     if (sample_complete(dir, i)) {
       ++skipped;
@@ -186,6 +197,14 @@ Result<DatasetJobStats> run_dataset_job(const DatasetOptions& o) {
     Result<void> ok = o.sequence_s > 0 ? make_clip(o, dir, *frames, heads, v) : make_still(o, dir, *frames, heads, v);
     if (!ok) return Error{"sample " + std::to_string(i) + ": " + ok.error().message};
     ++made;
+    if (made == 1) {
+      cpu0 = process_cpu_s();
+      wall0 = wall_s();
+    } else {
+      stats.timed = made - 1;
+      stats.timed_cpu_s = process_cpu_s() - cpu0;
+      stats.timed_wall_s = wall_s() - wall0;
+    }
   }
   return stats;
 }

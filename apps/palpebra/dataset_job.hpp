@@ -29,6 +29,10 @@ struct DatasetOptions {
 
 struct DatasetJobStats {
   uint64_t made = 0, skipped = 0;  // samples written, samples already complete
+  // The samples made after the first one (which pays for loading the head and
+  // the GL context), and the process's CPU time (all threads) and wall time they took.
+  uint64_t timed = 0;
+  double timed_cpu_s = 0, timed_wall_s = 0;
 };
 
 // Runs one shard of the dataset `o` describes (o.verify unused). Errors name

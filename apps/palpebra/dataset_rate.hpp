@@ -16,9 +16,9 @@ struct DatasetRate {
   double images_per_s_per_core() const { return cpu_s_per_image > 0 ? 1.0 / cpu_s_per_image : 0; }
 };
 
-// Makes `images` samples twice over into a scratch folder (a first run of a
-// few samples pays the head's loading, rigging and calibration, and the GL
-// context), and times the difference.
+// Makes 1 + `images` samples into a scratch folder and times the last
+// `images` (the first pays for the head's loading, rigging and calibration,
+// and the GL context).
 Result<DatasetRate> measure_dataset_rate(const std::string& head, const std::string& size, const std::string& camera,
                                          int images);
 
