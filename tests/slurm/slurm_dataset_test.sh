@@ -141,10 +141,10 @@ wait_job "$job"
 diff -r "$T/reference" "$T/out/array"
 echo "array of 4: byte for byte the one-process run ($((SECONDS - start_s)) s)"
 
-# 2. Kill one task mid-way and run it again: shard 1 of 4, made slowly enough
-# (640x480 face images) to be caught half done, against the same shard made
-# in one go.
-slow=(--head builtin --count 16 --size 640x480 --camera face --seed 22)
+# 2. Kill one task mid-way and run it again: shard 1 of 4 of a set of clips
+# (1.5 s at 10 fps each, 16 frames, so a clip takes long enough to be caught between its
+# first record and its shard's last), against the same shard made in one go.
+slow=(--head builtin --count 16 --size 64x48 --camera left-eye --sequence 1.5 --fps 10 --seed 22)
 "$palpebra" dataset "${slow[@]}" --shard 1/4 --out "$T/slow-reference" 2>"$T/log/slow-reference.err"
 job=$(sbatch --parsable --array=1 --output="$T/log/kill-%A_%a.out" --chdir="$T" \
   --export=ALL,PALPEBRA="$palpebra",DATASET_SHARDS=4 "$script" "${slow[@]}" --out "$T/out/kill")
