@@ -165,6 +165,9 @@ Result<DatasetJobStats> run_dataset_job(const DatasetOptions& o) {
     if (!known || o.camera == "three-quarter")
       return Error{"--camera '" + o.camera + "': expected left-eye, eyes or face"};
   }
+  // Every head loads and rigs before anything is written: a bad head leaves no output.
+  for (size_t h = 0; h < heads.size(); ++h)
+    if (Result<LoadedHead*> loaded = heads.get(h); !loaded) return loaded.error();
   const fs::path dir(o.out);
   std::error_code ec;
   fs::create_directories(dir / "samples", ec);

@@ -108,7 +108,7 @@ TEST(DatasetCommand, VerifyListsDamagedAndMissing) {
 }
 
 // Contract: bad input is an error naming the option, file or line, non-zero,
-// and writes no sample.
+// and writes nothing (the heads load before the folder is made).
 TEST(DatasetCommand, BadInputIsAClearError) {
   const fs::path d = cli_scratch("dataset_bad");
   fs::remove_all(d);
@@ -127,7 +127,10 @@ TEST(DatasetCommand, BadInputIsAClearError) {
   r = run_cli("dataset --heads " + shell_quoted(heads) + " --count 2" + out);
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("bad_heads.txt:3: units 'furlongs': expected mm, cm or m"), std::string::npos) << r.err;
-  EXPECT_FALSE(fs::exists(d / "samples/00000000.json"));
+  r = run_cli("dataset --head no-such-head.obj --count 2" + out);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("no-such-head.obj"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(d)) << "no output for bad input";
   // A folder is one dataset: other options into it are refused, naming the field.
   const fs::path ref = cli_scratch("dataset_other_options");
   fs::remove_all(ref);
