@@ -98,8 +98,8 @@ bool inside(const std::vector<Eigen::Vector2d>& poly, double x, double y) {
 // contour are the same region: of the mask's iris pixels near the left eye,
 // at least 97 % have their centres inside the contour's polygon, and of the
 // pixels inside the polygon at most 3 % are sclera (the rest is iris, pupil,
-// or the lids over it). Samples whose iris is mostly hidden are not counted;
-// at least three are.
+// or the lids over it); the pupil's mask and contour agree to 90 %. Samples
+// whose iris is mostly hidden are not counted; at least three are.
 TEST(DatasetLabels, MaskIrisAgreesWithTheIrisContour) {
   int checked = 0;
   for (int i = 0; i < kCount; ++i) {
@@ -136,6 +136,27 @@ TEST(DatasetLabels, MaskIrisAgreesWithTheIrisContour) {
     ASSERT_GT(mask_iris, 100u) << "sample " << i;
     EXPECT_GE(double(mask_iris_in), 0.97 * double(mask_iris)) << "sample " << i;
     EXPECT_LE(double(poly_sclera), 0.03 * double(poly_px)) << "sample " << i;
+    // The pupil likewise (the drawn pupil is the record's pupil_diameter_mm):
+    // the mask's pupil pixels lie in the pupil contour, and the contour's
+    // pixels that show the eye (iris or pupil) are pupil.
+    std::vector<Eigen::Vector2d> pupil;
+    for (const auto& p : r["eyes"]["left"]["landmarks"]["pupil"]["px"]) pupil.emplace_back(p[0].get<double>(), p[1].get<double>());
+    size_t mask_pupil = 0, mask_pupil_in = 0, pupil_eye = 0, pupil_eye_pupil = 0;
+    for (int y = std::max(0, int(y0) - 6); y < std::min(mask->height, int(y1) + 7); ++y)
+      for (int x = std::max(0, int(x0) - 6); x < std::min(mask->width, int(x1) + 7); ++x) {
+        const auto l = MaskLabel(mask->at(x, y));
+        const bool in = inside(pupil, x + 0.5, y + 0.5);
+        if (l == MaskLabel::pupil) ++mask_pupil, mask_pupil_in += in;
+        if (in && (l == MaskLabel::iris || l == MaskLabel::pupil)) ++pupil_eye, pupil_eye_pupil += l == MaskLabel::pupil;
+      }
+    if (mask_pupil > 20) {
+      EXPECT_GE(double(mask_pupil_in), 0.9 * double(mask_pupil)) << "sample " << i;
+      EXPECT_GE(double(pupil_eye_pupil), 0.9 * double(pupil_eye)) << "sample " << i;
+    }
+    std::printf("sample %d: mask iris %zu px, %.1f %% inside the contour; contour %zu px, %.1f %% sclera; pupil %zu px, %.1f %% inside\n",
+                i, mask_iris, 100.0 * double(mask_iris_in) / double(mask_iris), poly_px,
+                100.0 * double(poly_sclera) / double(std::max<size_t>(1, poly_px)), mask_pupil,
+                100.0 * double(mask_pupil_in) / double(std::max<size_t>(1, mask_pupil)));
     ++checked;
   }
   EXPECT_GE(checked, 3);
