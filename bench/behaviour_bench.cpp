@@ -18,7 +18,7 @@ void run_engine(benchmark::State& state, const BehaviourSpec& spec) {
   double sink = 0;
   for (auto _ : state) {
     const FrameState f = engine->step();
-    sink += f.gaze.eye[0].yaw_deg + f.blink[0] + f.lid_pitch_deg[1][0];
+    sink += f.gaze.eye[0].yaw_deg + f.blink[0] + f.lid_pitch(Side::right, kUpperLid);
   }
   benchmark::DoNotOptimize(sink);
   // Each iteration is one frame = 1/fps simulated seconds.

@@ -218,7 +218,7 @@ double Crowd::run(int frames, int threads) {
     // Thread t animates every threads-th head, frame by frame.
     for (int f = 0; f < frames; ++f)
       for (size_t i = size_t(t); i < behaviour_.size(); i += size_t(threads)) {
-        const LidState s = to_lid_state(behaviour_[i].step());
+        const FrameState s = behaviour_[i].step();
         if (mode_ == CrowdMode::pose) engine_->pose(s, meshes_[i]);
         else drive_head(*engine_, s, drives_[i]);
       }

@@ -19,13 +19,13 @@
 #include "palpebra/head/head_rig.hpp"
 #include "palpebra/lids/dense_blendshapes.hpp"
 #include "palpebra/lids/eyelid_engine.hpp"
+#include "palpebra/lids/lid_method_traits.hpp"
 #include "palpebra/lids/naive_waters.hpp"
 
 namespace palpebra::bench {
 
 // The eyelid methods the per-frame cases run, in report order.
-inline constexpr std::array<LidMethod, 3> kBenchMethods = {LidMethod::waters_linear, LidMethod::eye_muscle,
-                                                          LidMethod::palpebra};
+inline constexpr std::array<LidMethod, 3> kBenchMethods = lid_moving_methods();
 
 // The drive of frame n: both eyes' gaze sweeping ±20° yaw, ±15° pitch and the
 // blink going through [0, 1], all changing every frame.

@@ -67,7 +67,7 @@ inline bool finite(const Vec3& v) { return std::isfinite(v.x()) && std::isfinite
 
 // A loaded mesh is valid (validate_mesh), non-empty, finite, with a unit normal per vertex.
 inline void check_mesh(const Mesh& m) {
-  if (std::string e = validate_mesh(m); !e.empty()) broken("loaded mesh is invalid: " + e);
+  if (const Result<void> ok = validate_mesh(m); !ok) broken("loaded mesh is invalid: " + ok.error().message);
   if (m.triangles.empty()) broken("loaded mesh has no triangles");
   if (m.normals.size() != m.positions.size()) broken("loaded mesh lacks normals");
   for (size_t i = 0; i < m.positions.size(); ++i) {

@@ -17,8 +17,6 @@
 
 namespace palpebra::cli {
 
-LidState lid_state_of(const FrameState& f) { return to_lid_state(f); }
-
 namespace {
 
 // The lid vertices: every vertex the engine moves that is not part of an eyeball
@@ -45,7 +43,7 @@ void displacement(const Head& head, const EyelidEngine& engine, const LidState& 
 std::vector<double> frame_features(const FrameState& f) {
   std::vector<double> x;
   for (size_t e = 0; e < 2; ++e)
-    x.insert(x.end(), {f.gaze.eye[e].yaw_deg, f.gaze.eye[e].pitch_deg, f.lid_pitch_deg[e][0], f.lid_pitch_deg[e][1],
+    x.insert(x.end(), {f.gaze.eye[e].yaw_deg, f.gaze.eye[e].pitch_deg, f.lid_pitch(Side(e), 0), f.lid_pitch(Side(e), 1),
                        40.0 * f.blink[e]});
   // Expression intensities (1 ~ 10 degrees of lid travel), so the samples cover
   // the expressive states too.
@@ -116,7 +114,7 @@ Result<GlbReport> write_animation_glb(const std::string& path, const Head& head,
   // mesh (pose() is a pure function of the state).
   tbb::enumerable_thread_specific<Mesh> scratch_of_thread(rest_positions);
   const DisplacementSource source = [&](size_t f, std::span<Vec3> out) {
-    displacement(head, engine, lid_state_of(anim.frames[f]), verts, scratch_of_thread.local(), out);
+    displacement(head, engine, anim.frames[f], verts, scratch_of_thread.local(), out);
   };
   MorphExportOptions options;
   options.tolerance = tolerance;
@@ -155,7 +153,7 @@ Result<void> render_frames(const std::string& label, const Head& head, const Eye
   Mesh posed = head.mesh;
   render::ProgressBar bar(long(anim.frames.size()), label);
   for (size_t f = 0; f < anim.frames.size(); ++f) {
-    Result<render::Image> img = render_state(r, head, engine, lid_state_of(anim.frames[f]), ro.camera, posed, f == 0);
+    Result<render::Image> img = render_state(r, head, engine, anim.frames[f], ro.camera, posed, f == 0);
     if (!img) return img.error();
     if (Result<void> w = sink(*img); !w) return w.error();
     bar.update(long(f + 1));
@@ -208,7 +206,7 @@ Result<void> write_animation_state_csv(const std::string& path, const Head& head
     Mesh& posed = posed_of_thread.local();
     for (size_t i = t * kChunk; i < std::min(rows.size(), (t + 1) * kChunk); ++i) {
       const FrameState& f = anim.frames[i];
-      engine.pose(lid_state_of(f), posed);
+      engine.pose(f, posed);
       io::StateRow& row = rows[i];
       row.t_s = f.t_s;
       for (int e = 0; e < 2; ++e) {

@@ -18,9 +18,6 @@ struct Animation {
   std::vector<FrameState> frames;
 };
 
-// The engine's input for one frame.
-LidState lid_state_of(const FrameState& frame);
-
 struct GlbReport {
   size_t targets = 0, named_targets = 0;
   double rms_mm = 0, max_mm = 0;  // morph-basis reconstruction error over the lid region

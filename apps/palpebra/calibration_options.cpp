@@ -3,8 +3,17 @@
 #include <filesystem>
 
 #include "palpebra/io/calibration_file.hpp"
+#include "palpebra/lids/lid_method_traits.hpp"
 
 namespace palpebra::cli {
+
+Result<LidMethod> method_option(const std::string& name) {
+  Result<LidMethod> m = lid_method_from_name(name);
+  if (!m) return Error{"--method '" + name + "': unknown method; expected one of " + lid_method_list()};
+  return m;
+}
+
+std::string method_option_help() { return "lid method: " + lid_method_list(); }
 
 Result<CalibrationTargets> load_targets(const std::string& spec) {
   if (spec == "thesis" || spec == "physiological") return targets_by_name(spec);
@@ -14,7 +23,7 @@ Result<CalibrationTargets> load_targets(const std::string& spec) {
 
 Result<EyelidEngine> make_engine(const Head& head, LidMethod method, const std::string& calibration_file,
                                  const std::string& targets) {
-  if (method == LidMethod::eyeball_only) return EyelidEngine::create(head, method, Calibration{});
+  if (!lid_method_traits(method).moves_lids()) return EyelidEngine::create(head, method, Calibration{});
   if (!calibration_file.empty()) {
     Result<Calibration> c = io::read_calibration_json(calibration_file);
     if (!c) return c.error();

@@ -8,6 +8,12 @@
 
 namespace palpebra::cli {
 
+// --method NAME: the lid method, or "--method 'x': unknown method; expected one
+// of ..." (the methods' names from lid_method_traits.hpp).
+Result<LidMethod> method_option(const std::string& name);
+// Its help text: "lid method: eyeball-only, waters-linear, ...".
+std::string method_option_help();
+
 // "thesis", "physiological" or a CSV file of pitch_deg,upper_mm,lower_mm rows.
 Result<CalibrationTargets> load_targets(const std::string& spec);
 

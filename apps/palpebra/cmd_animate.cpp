@@ -62,8 +62,8 @@ int run_animate(const AnimateOptions& o) {
   if (sources != 1) return fail("give exactly one of --spec FILE, --gaze FILE.csv or --livelink FILE.csv");
   if (o.out.empty() && o.video.empty() && o.frames.empty() && o.csv.empty() && o.livelink_out.empty())
     return fail("nothing to write: give --out FILE.glb, --video FILE.mp4, --frames DIR, --csv FILE.csv or --livelink-out FILE.csv");
-  const auto method = parse_lid_method(o.method);
-  if (!method) return fail("--method '" + o.method + "': unknown method; expected one of " + lid_method_list());
+  const Result<LidMethod> method = method_option(o.method);
+  if (!method) return fail(method.error().message);
   if (!(o.blink_rate >= 0 && o.blink_rate <= 120)) return fail("--blink-rate: expected blinks per minute in [0, 120]");
   Result<Expression> held = expression_from(o.expression);
   if (!held) return fail(held.error().message);
@@ -103,7 +103,7 @@ int run_animate(const AnimateOptions& o) {
   if (!held->is_zero())
     for (FrameState& f : anim.frames) f.expression = combine_expressions(f.expression, *held);
   for (const FrameState& f : anim.frames)
-    if (Result<LidState> v = validate_lid_state(lid_state_of(f)); !v) return fail(v.error().message);
+    if (Result<LidState> v = validate_lid_state(f); !v) return fail(v.error().message);
 
   Result<EyelidEngine> engine = make_engine(*head, *method, o.calibration, o.targets);
   if (!engine) return fail(engine.error().message);
@@ -148,7 +148,7 @@ void add_animate_command(CLI::App& app, Runner& run) {
   sub->add_option("--gaze", o->gaze, "gaze CSV: t_s,yaw_deg,pitch_deg[,yaw_r_deg,pitch_r_deg][,blink]");
   sub->add_option("--livelink", o->livelink, "Live Link Face CSV capture");
   sub->add_option("--livelink-fps", o->livelink_fps, "timecode frame rate of the Live Link capture (--livelink-out writes on a 60 fps base)")->capture_default_str();
-  sub->add_option("--method", o->method, "lid method: " + lid_method_list())->capture_default_str();
+  sub->add_option("--method", o->method, method_option_help())->capture_default_str();
   sub->add_option("--calibration", o->calibration, "calibration tables from `palpebra calibrate --out`");
   sub->add_option("--targets", o->targets, "targets to calibrate on the fly")->capture_default_str();
   sub->add_option("--seed", o->seed, "seed for generated blinks on recorded gaze")->capture_default_str();

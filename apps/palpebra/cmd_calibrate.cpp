@@ -6,6 +6,7 @@
 #include "calibration_options.hpp"
 #include "head_source.hpp"
 #include "palpebra/io/calibration_file.hpp"
+#include "palpebra/lids/lid_method_traits.hpp"
 
 namespace palpebra::cli {
 
@@ -34,9 +35,9 @@ void print_table(const char* lid, const ContractionTable& t) {
 int run_calibrate(const CalibrateOptions& o) {
   std::vector<LidMethod> methods;
   if (o.method == "all") {
-    methods = {LidMethod::waters_linear, LidMethod::eye_muscle, LidMethod::palpebra};
+    for (LidMethod m : lid_moving_methods()) methods.push_back(m);
   } else {
-    auto m = parse_lid_method(o.method);
+    auto m = lid_method_from_name(o.method);
     if (!m) return fail("--method '" + o.method + "': unknown method; expected all or one of " + lid_method_list());
     methods = {*m};
   }

@@ -61,8 +61,8 @@ BehaviourSpec demo_spec(const DemoOptions& o) {
 }
 
 int run_demo(const DemoOptions& o) {
-  const auto method = parse_lid_method(o.method);
-  if (!method) return fail("--method '" + o.method + "': unknown method; expected one of " + lid_method_list());
+  const Result<LidMethod> method = method_option(o.method);
+  if (!method) return fail(method.error().message);
   std::error_code ec;
   std::filesystem::create_directories(o.out, ec);
   if (ec) return fail(o.out + ": cannot create the output folder: " + ec.message());
@@ -97,7 +97,7 @@ void add_demo_command(CLI::App& app, Runner& run) {
   add_head_options(*sub, o->head);
   add_render_options(*sub, o->render, "face");
   sub->add_option("--out", o->out, "output folder")->capture_default_str();
-  sub->add_option("--method", o->method, "lid method: " + lid_method_list())->capture_default_str();
+  sub->add_option("--method", o->method, method_option_help())->capture_default_str();
   sub->add_option("--fps", o->fps, "frames per second")->capture_default_str()->check(CLI::Range(1.0, 240.0));
   sub->add_option("--seed", o->seed, "seed of the idle gaze and blinks")->capture_default_str();
   sub->add_flag("--no-video", o->no_video, "skip demo.mp4");

@@ -38,8 +38,8 @@ int fail(const std::string& message) {
 }
 
 int run_pose(const PoseOptions& o) {
-  const std::optional<LidMethod> method = parse_lid_method(o.method);
-  if (!method) return fail("--method '" + o.method + "': unknown method; expected one of " + lid_method_list());
+  const Result<LidMethod> method = method_option(o.method);
+  if (!method) return fail(method.error().message);
   Result<Head> head = load_head(o.head);
   if (!head) return fail(head.error().message);
   std::vector<std::string> warnings;
@@ -103,7 +103,7 @@ void add_pose_command(CLI::App& app, Runner& run) {
   CLI::App* sub = app.add_subcommand("pose", "Pose eyes and lids for a gaze; write the mesh and/or print measurements");
   add_head_options(*sub, o->head);
   add_gaze_options(*sub, o->gaze);
-  sub->add_option("--method", o->method, "lid method: " + lid_method_list())->capture_default_str();
+  sub->add_option("--method", o->method, method_option_help())->capture_default_str();
   sub->add_option("--calibration", o->calibration, "calibration tables from `palpebra calibrate --out` (default: solve on the fly)");
   sub->add_option("--targets", o->targets, "targets to calibrate on the fly: thesis, physiological or FILE.csv")
       ->capture_default_str();

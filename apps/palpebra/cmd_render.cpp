@@ -40,7 +40,7 @@ Result<std::vector<LidMethod>> methods_of(const RenderCommandOptions& o) {
   std::string list = o.compare.empty() ? o.method : o.compare;
   std::stringstream ss(list);
   for (std::string name; std::getline(ss, name, ',');) {
-    auto m = parse_lid_method(name);
+    auto m = lid_method_from_name(name);
     if (!m) return Error{"'" + name + "': unknown method; expected one of " + lid_method_list()};
     out.push_back(*m);
   }

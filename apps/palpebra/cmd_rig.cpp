@@ -11,6 +11,7 @@
 #include "palpebra/io/rig_file.hpp"
 #include "palpebra/lids/eyelid_engine.hpp"
 #include "palpebra/lids/lid_measurements.hpp"
+#include "palpebra/lids/lid_method_traits.hpp"
 #include "rig_picture.hpp"
 
 namespace palpebra::cli {
@@ -41,7 +42,8 @@ std::string mm3(const Vec3& p) {
 // is a note, not an error: the rig still serves the other methods.
 std::array<PlacedLidMuscles, 2> place_muscles(const Head& head, std::vector<std::string>& notes) {
   std::array<PlacedLidMuscles, 2> out;
-  for (LidMethod m : {LidMethod::waters_linear, LidMethod::eye_muscle}) {
+  for (LidMethod m : lid_moving_methods()) {
+    if (!lid_method_traits(m).muscle_field()) continue;  // the methods that place lid muscles
     Result<EyelidEngine> e = EyelidEngine::create(head, m);
     if (!e) {
       notes.push_back(std::string("muscles of ") + lid_method_name(m) + " not placed: " + e.error().message);

@@ -5,8 +5,10 @@
 #include <cmath>
 #include <cstdio>
 #include <sstream>
+#include <vector>
 
 #include "evaluation_expressions.hpp"
+#include "palpebra/lids/lid_method_traits.hpp"
 
 namespace palpebra::cli {
 
@@ -22,8 +24,15 @@ std::string num(const json& v, int decimals = 2, bool sign = false) {
   return buf;
 }
 
-const char* kMethods[] = {"eyeball-only", "waters-linear", "eye-muscle", "palpebra"};
-const char* kLidMethods[] = {"waters-linear", "eye-muscle", "palpebra"};
+// The methods' names (lid_method_traits.hpp): all, and those whose lids move.
+std::vector<const char*> method_names(bool moving_only) {
+  std::vector<const char*> names;
+  for (const LidMethodTraits& t : kLidMethodTraits)
+    if (!moving_only || t.moves_lids()) names.push_back(t.name);
+  return names;
+}
+const std::vector<const char*> kMethods = method_names(false);
+const std::vector<const char*> kLidMethods = method_names(true);
 
 void table_4_2_md(std::ostringstream& s, const json& t) {
   s << "## 1. Table 4.2, reproduced\n\n"

@@ -10,6 +10,7 @@
 #include "palpebra/head/auto_rig.hpp"
 #include "palpebra/head/builtin_head.hpp"
 #include "palpebra/io/mesh_file.hpp"
+#include "palpebra/lids/lid_method_traits.hpp"
 
 namespace palpebra::cli {
 
@@ -22,8 +23,10 @@ double r2(double v) { return std::round(v * 100.0) / 100.0; }
 }  // namespace
 
 const std::vector<LidMethod>& evaluated_methods() {
-  static const std::vector<LidMethod> m{LidMethod::eyeball_only, LidMethod::waters_linear, LidMethod::eye_muscle,
-                                        LidMethod::palpebra};
+  static const std::vector<LidMethod> m = [] {
+    const auto all = all_lid_methods();
+    return std::vector<LidMethod>(all.begin(), all.end());
+  }();
   return m;
 }
 
@@ -38,7 +41,7 @@ Result<BuiltinSetup> make_builtin_setup() {
   s.head = std::make_unique<Head>(make_builtin_head());
   for (LidMethod m : evaluated_methods()) {
     Calibration cal;
-    if (m != LidMethod::eyeball_only) {
+    if (lid_method_traits(m).moves_lids()) {
       Result<Calibration> c = calibrate(*s.head, m, thesis_targets());
       if (!c) return Error{"built-in head: " + c.error().message};
       cal = std::move(*c);
@@ -80,7 +83,7 @@ json table_4_2_section(const BuiltinSetup& s) {
       "measured minus that person-based reference.";
   const std::vector<double> gazes{15, -15, 7.5, -7.5};
   std::map<LidMethod, std::vector<EyeMeasurement>> m;
-  for (LidMethod method : {LidMethod::waters_linear, LidMethod::eye_muscle, LidMethod::palpebra})
+  for (LidMethod method : lid_moving_methods())
     m[method] = vertical_gaze_sweep(s.engine(method), Side::left, gazes);
   json rows = json::array();
   for (size_t g = 0; g < gazes.size(); ++g)
@@ -98,7 +101,7 @@ json table_4_2_section(const BuiltinSetup& s) {
       row["reference"] = scale == 1.0 ? "person (Table 4.2)" : "person, linearly scaled from +-15 deg";
       row["reference_mm"] = r3(tr->person * scale);
       json methods;
-      for (LidMethod method : {LidMethod::waters_linear, LidMethod::eye_muscle, LidMethod::palpebra}) {
+      for (LidMethod method : lid_moving_methods()) {
         const EyeMeasurement& me = m[method][g];
         const double v = std::string(lid) == "upper" ? me.upper_lid_mm : me.lower_lid_mm;
         json j;
@@ -168,7 +171,7 @@ json fit_json(const ScanFit& f, ScanShape::Kind kind, const std::vector<uint32_t
   j["rms_mm"] = r3(f.error.rms_mm);
   j["max_mm"] = r3(f.error.max_mm);
   j["by_part"] = parts_json(f, region);
-  if (f.method == LidMethod::eyeball_only) {
+  if (!lid_method_traits(f.method).moves_lids()) {
     j["gaze_deg"] = nullptr;
     j["note"] = "lids at rest: the error is the shape itself";
     return j;
@@ -196,18 +199,10 @@ json fit_json(const ScanFit& f, ScanShape::Kind kind, const std::vector<uint32_t
 
 size_t scan_section_steps() { return 1 + std::size(kShapes) * 3; }
 
-Result<json> scan_section(const std::filesystem::path& folder, const Tick& tick) {
-  json sec;
-  sec["path"] = folder.string();
-  const std::filesystem::path neutral_path = folder / "generic_neutral_mesh.obj";
-  if (!std::filesystem::exists(neutral_path)) {
-    sec["present"] = false;
-    sec["skipped_because"] = "the ICT-FaceKit head was not found at " + neutral_path.string();
-    return sec;
-  }
-  sec["present"] = true;
-  io::MeshLoadOptions lo;
-  lo.units = io::Units::cm;
+namespace {
+
+// The kit's neutral head (cm), auto-rigged, with normals.
+Result<Head> load_ict_head(const std::filesystem::path& neutral_path, const io::MeshLoadOptions& lo) {
   Result<Mesh> neutral = io::load_mesh(neutral_path, lo);
   if (!neutral) return neutral.error();
   Head head;
@@ -217,6 +212,11 @@ Result<json> scan_section(const std::filesystem::path& folder, const Tick& tick)
   if (!rig) return Error{neutral_path.string() + ": cannot rig this head: " + rig.error().message};
   head.rig = std::move(*rig);
   if (head.mesh.normals.size() != head.mesh.positions.size()) compute_normals(head.mesh);
+  return head;
+}
+
+// What the section measures and how, as the report states it.
+void describe_scan_method(json& sec) {
   sec["rig"] = "palpebra::auto_rig";
   sec["lid_region"] = {
       {"threshold_mm", kRegionThresholdMm},
@@ -233,115 +233,144 @@ Result<json> scan_section(const std::filesystem::path& folder, const Tick& tick)
       "angle is reported too (rms_at_person_scaled_gaze_mm): one gaze for all. Blink shapes: gaze 0, "
       "thesis calibration, closure bisected so the upper margin midpoint matches the scan's. eyeball-only: lids at "
       "rest.";
-  // Thesis-calibrated engines for the blink shapes.
-  std::map<LidMethod, EyelidEngine> blink_engines;
-  for (LidMethod m : {LidMethod::waters_linear, LidMethod::eye_muscle, LidMethod::palpebra}) {
+}
+
+// Thesis-calibrated engines for the blink shapes, one per method that moves the lids.
+Result<std::map<LidMethod, EyelidEngine>> thesis_engines(const Head& head) {
+  std::map<LidMethod, EyelidEngine> engines;
+  for (LidMethod m : lid_moving_methods()) {
     Result<Calibration> cal = calibrate(head, m, thesis_targets());
     if (!cal) return Error{"ICT head: " + cal.error().message};
     Result<EyelidEngine> e = EyelidEngine::create(head, m, *cal);
     if (!e) return Error{"ICT head: " + e.error().message};
-    blink_engines.emplace(m, std::move(*e));
+    engines.emplace(m, std::move(*e));
   }
-  tick("scan: ICT head rigged");
-  json shapes = json::array();
+  return engines;
+}
+
+// What the shapes on which palpebra is not below both thesis methods add up to.
+struct ScanShortfalls {
   json not_better = json::array();
   std::vector<std::string> why_lines;
   bool blink_not_better = false, gaze_not_better = false;
   std::vector<std::string> common_gaze_lines;
   double lash_swing_mm = 0;  // the scan's largest lash displacement on those blink shapes
-  std::vector<uint32_t> eyeball_vertices;
-  for (const EyeRig& e : head.rig.eyes)
-    eyeball_vertices.insert(eyeball_vertices.end(), e.eyeball.vertices.begin(), e.eyeball.vertices.end());
-  for (const ScanShape& sh : kShapes) {
-    const std::filesystem::path p = folder / (std::string(sh.name) + ".obj");
-    Result<Mesh> scan = io::load_mesh(p, lo);
-    if (!scan) return scan.error();
-    if (scan->positions.size() != head.mesh.positions.size())
-      return Error{p.string() + ": " + std::to_string(scan->positions.size()) + " vertices; expected the neutral's " +
-                   std::to_string(head.mesh.positions.size()) + " (same topology)"};
-    const std::vector<uint32_t> region = moved_vertices(head.mesh, *scan, kRegionThresholdMm, eyeball_vertices);
-    json js;
-    js["shape"] = sh.name;
-    js["eye"] = side_name(sh.eye);
-    js["kind"] = sh.kind == ScanShape::blink ? "blink" : "gaze";
-    js["region_vertices"] = region.size();
-    const MarginDisplacement md = margin_displacement(head.mesh, *scan, head.rig[sh.eye]);
-    js["scan_upper_mm"] = r3(md.upper_mm);
-    js["scan_lower_mm"] = r3(md.lower_mm);
-    json methods;
-    methods["eyeball-only"] = fit_json(scan_baseline(head, sh.eye, *scan, region), sh.kind, region);
-    std::map<LidMethod, double> rms;
-    for (LidMethod m : {LidMethod::waters_linear, LidMethod::eye_muscle, LidMethod::palpebra}) {
-      ScanFit fit;
-      if (sh.kind == ScanShape::blink) {
-        fit = fit_scan_blink(blink_engines.at(m), sh.eye, *scan, region);
-      } else {
-        ScanFitOptions o;
-        if (sh.kind == ScanShape::up) o.gaze_min_deg = 2.5, o.gaze_max_deg = 40;
-        else o.gaze_min_deg = -45, o.gaze_max_deg = -2.5;
-        Result<ScanFit> f = fit_scan_gaze(head, m, sh.eye, *scan, region, o);
-        if (!f) return Error{std::string(sh.name) + ", " + lid_method_name(m) + ": " + f.error().message};
-        fit = std::move(*f);
-      }
-      rms[m] = fit.error.rms_mm;
-      methods[lid_method_name(m)] = fit_json(fit, sh.kind, region);
-      tick(std::string("scan: ") + sh.name + ", " + lid_method_name(m));
+};
+
+// Every method fitted to one scanned shape: its JSON (js["methods"]) and each
+// method's RMS error.
+Result<std::map<LidMethod, double>> fit_shape_methods(const Head& head, const ScanShape& sh, const Mesh& scan,
+                                                      const std::vector<uint32_t>& region,
+                                                      const std::map<LidMethod, EyelidEngine>& blink_engines,
+                                                      json& methods, const Tick& tick) {
+  methods["eyeball-only"] = fit_json(scan_baseline(head, sh.eye, scan, region), sh.kind, region);
+  std::map<LidMethod, double> rms;
+  for (LidMethod m : lid_moving_methods()) {
+    ScanFit fit;
+    if (sh.kind == ScanShape::blink) {
+      fit = fit_scan_blink(blink_engines.at(m), sh.eye, scan, region);
+    } else {
+      ScanFitOptions o;
+      if (sh.kind == ScanShape::up) o.gaze_min_deg = 2.5, o.gaze_max_deg = 40;
+      else o.gaze_min_deg = -45, o.gaze_max_deg = -2.5;
+      Result<ScanFit> f = fit_scan_gaze(head, m, sh.eye, scan, region, o);
+      if (!f) return Error{std::string(sh.name) + ", " + lid_method_name(m) + ": " + f.error().message};
+      fit = std::move(*f);
     }
-    js["methods"] = methods;
-    const LidMethod best = rms[LidMethod::waters_linear] <= rms[LidMethod::eye_muscle] ? LidMethod::waters_linear
-                                                                                        : LidMethod::eye_muscle;
-    const bool better = rms[LidMethod::palpebra] < rms[best];
-    js["palpebra_below_thesis_methods"] = better;
-    if (sh.kind != ScanShape::blink) {
-      const auto at_person = [&](LidMethod m) { return methods[lid_method_name(m)]["rms_at_person_scaled_gaze_mm"].get<double>(); };
-      const bool common = at_person(LidMethod::palpebra) < std::min(at_person(LidMethod::waters_linear), at_person(LidMethod::eye_muscle));
-      js["palpebra_below_thesis_methods_at_person_scaled_gaze"] = common;
-      if (!common) {
-        char buf[400];
-        std::snprintf(buf, sizeof buf, "%s at the person-scaled gaze (%+.1f deg, the same for every method): palpebra "
-                      "%.3f mm against waters-linear %.3f and eye-muscle %.3f mm.", sh.name,
-                      methods["palpebra"]["person_scaled_gaze_deg"].get<double>(), at_person(LidMethod::palpebra),
-                      at_person(LidMethod::waters_linear), at_person(LidMethod::eye_muscle));
-        common_gaze_lines.push_back(buf);
-      }
-    }
-    if (!better) {
-      not_better.push_back(sh.name);
-      char buf[640];
-      std::snprintf(buf, sizeof buf, "%s: palpebra %.3f mm RMS against %s %.3f mm (%+.3f mm, %+.1f %%).", sh.name,
-                    rms[LidMethod::palpebra], lid_method_name(best), rms[best], rms[LidMethod::palpebra] - rms[best],
-                    100.0 * (rms[LidMethod::palpebra] / rms[best] - 1.0));
-      std::string line = buf;
-      const json& pj = methods["palpebra"]["by_part"];
-      const json& tj = methods[lid_method_name(best)]["by_part"];
-      std::snprintf(buf, sizeof buf, " By part (RMS, palpebra vs %s): face skin %.3f vs %.3f, eyelashes %.3f vs %.3f, "
-                    "socket and tear meshes %.3f vs %.3f mm.", lid_method_name(best),
-                    pj["face"]["rms_mm"].get<double>(), tj["face"]["rms_mm"].get<double>(),
-                    pj["eyelashes"]["rms_mm"].get<double>(), tj["eyelashes"]["rms_mm"].get<double>(),
-                    pj["eye_socket_and_tear_meshes"]["rms_mm"].get<double>(),
-                    tj["eye_socket_and_tear_meshes"]["rms_mm"].get<double>());
-      line += buf;
-      if (sh.kind == ScanShape::blink) {
-        std::snprintf(buf, sizeof buf, " At each method's closure of least RMS error, palpebra %.3f mm vs %s %.3f mm.",
-                      methods["palpebra"]["rms_at_blink_of_least_rms_mm"].get<double>(), lid_method_name(best),
-                      methods[lid_method_name(best)]["rms_at_blink_of_least_rms_mm"].get<double>());
-        line += buf;
-      }
-      why_lines.push_back(line);
-      if (sh.kind == ScanShape::blink) {
-        blink_not_better = true;
-        lash_swing_mm = std::max(lash_swing_mm, methods["eyeball-only"]["by_part"]["eyelashes"]["max_mm"].get<double>());
-      }
-      else gaze_not_better = true;
-    }
-    shapes.push_back(js);
+    rms[m] = fit.error.rms_mm;
+    methods[lid_method_name(m)] = fit_json(fit, sh.kind, region);
+    tick(std::string("scan: ") + sh.name + ", " + lid_method_name(m));
   }
-  sec["shapes"] = shapes;
-  sec["palpebra_not_below_thesis_methods"] = not_better;
-  if (!common_gaze_lines.empty()) {
+  return rms;
+}
+
+// Whether palpebra is below both thesis methods on one shape (at its own best
+// gaze, and at the common person-scaled gaze); when not, why, into `out`.
+void compare_with_thesis_methods(const ScanShape& sh, json& methods, std::map<LidMethod, double>& rms, json& js,
+                                 ScanShortfalls& out) {
+  const LidMethod best = rms[LidMethod::waters_linear] <= rms[LidMethod::eye_muscle] ? LidMethod::waters_linear
+                                                                                      : LidMethod::eye_muscle;
+  const bool better = rms[LidMethod::palpebra] < rms[best];
+  js["palpebra_below_thesis_methods"] = better;
+  if (sh.kind != ScanShape::blink) {
+    const auto at_person = [&](LidMethod m) { return methods[lid_method_name(m)]["rms_at_person_scaled_gaze_mm"].get<double>(); };
+    const bool common = at_person(LidMethod::palpebra) < std::min(at_person(LidMethod::waters_linear), at_person(LidMethod::eye_muscle));
+    js["palpebra_below_thesis_methods_at_person_scaled_gaze"] = common;
+    if (!common) {
+      char buf[400];
+      std::snprintf(buf, sizeof buf, "%s at the person-scaled gaze (%+.1f deg, the same for every method): palpebra "
+                    "%.3f mm against waters-linear %.3f and eye-muscle %.3f mm.", sh.name,
+                    methods["palpebra"]["person_scaled_gaze_deg"].get<double>(), at_person(LidMethod::palpebra),
+                    at_person(LidMethod::waters_linear), at_person(LidMethod::eye_muscle));
+      out.common_gaze_lines.push_back(buf);
+    }
+  }
+  if (better) return;
+  out.not_better.push_back(sh.name);
+  char buf[640];
+  std::snprintf(buf, sizeof buf, "%s: palpebra %.3f mm RMS against %s %.3f mm (%+.3f mm, %+.1f %%).", sh.name,
+                rms[LidMethod::palpebra], lid_method_name(best), rms[best], rms[LidMethod::palpebra] - rms[best],
+                100.0 * (rms[LidMethod::palpebra] / rms[best] - 1.0));
+  std::string line = buf;
+  const json& pj = methods["palpebra"]["by_part"];
+  const json& tj = methods[lid_method_name(best)]["by_part"];
+  std::snprintf(buf, sizeof buf, " By part (RMS, palpebra vs %s): face skin %.3f vs %.3f, eyelashes %.3f vs %.3f, "
+                "socket and tear meshes %.3f vs %.3f mm.", lid_method_name(best),
+                pj["face"]["rms_mm"].get<double>(), tj["face"]["rms_mm"].get<double>(),
+                pj["eyelashes"]["rms_mm"].get<double>(), tj["eyelashes"]["rms_mm"].get<double>(),
+                pj["eye_socket_and_tear_meshes"]["rms_mm"].get<double>(),
+                tj["eye_socket_and_tear_meshes"]["rms_mm"].get<double>());
+  line += buf;
+  if (sh.kind == ScanShape::blink) {
+    std::snprintf(buf, sizeof buf, " At each method's closure of least RMS error, palpebra %.3f mm vs %s %.3f mm.",
+                  methods["palpebra"]["rms_at_blink_of_least_rms_mm"].get<double>(), lid_method_name(best),
+                  methods[lid_method_name(best)]["rms_at_blink_of_least_rms_mm"].get<double>());
+    line += buf;
+  }
+  out.why_lines.push_back(line);
+  if (sh.kind == ScanShape::blink) {
+    out.blink_not_better = true;
+    out.lash_swing_mm = std::max(out.lash_swing_mm, methods["eyeball-only"]["by_part"]["eyelashes"]["max_mm"].get<double>());
+  }
+  else out.gaze_not_better = true;
+}
+
+// One scanned shape against every method: its region, the scan's margin
+// displacement and each method's fit.
+Result<json> scan_shape(const Head& head, const ScanShape& sh, const std::filesystem::path& folder,
+                        const io::MeshLoadOptions& lo, const std::vector<uint32_t>& eyeball_vertices,
+                        const std::map<LidMethod, EyelidEngine>& blink_engines, ScanShortfalls& shortfalls,
+                        const Tick& tick) {
+  const std::filesystem::path p = folder / (std::string(sh.name) + ".obj");
+  Result<Mesh> scan = io::load_mesh(p, lo);
+  if (!scan) return scan.error();
+  if (scan->positions.size() != head.mesh.positions.size())
+    return Error{p.string() + ": " + std::to_string(scan->positions.size()) + " vertices; expected the neutral's " +
+                 std::to_string(head.mesh.positions.size()) + " (same topology)"};
+  const std::vector<uint32_t> region = moved_vertices(head.mesh, *scan, kRegionThresholdMm, eyeball_vertices);
+  json js;
+  js["shape"] = sh.name;
+  js["eye"] = side_name(sh.eye);
+  js["kind"] = sh.kind == ScanShape::blink ? "blink" : "gaze";
+  js["region_vertices"] = region.size();
+  const MarginDisplacement md = margin_displacement(head.mesh, *scan, head.rig[sh.eye]);
+  js["scan_upper_mm"] = r3(md.upper_mm);
+  js["scan_lower_mm"] = r3(md.lower_mm);
+  json methods;
+  Result<std::map<LidMethod, double>> rms = fit_shape_methods(head, sh, *scan, region, blink_engines, methods, tick);
+  if (!rms) return rms.error();
+  js["methods"] = methods;
+  compare_with_thesis_methods(sh, methods, *rms, js, shortfalls);
+  return js;
+}
+
+// The notes on the shapes where palpebra is not below both thesis methods.
+void shortfall_notes(const ScanShortfalls& s, json& sec) {
+  sec["palpebra_not_below_thesis_methods"] = s.not_better;
+  if (!s.common_gaze_lines.empty()) {
     std::string t = "At its own best gaze palpebra is compared above; at one common gaze it is not below both thesis "
                     "methods on: ";
-    for (const std::string& l : common_gaze_lines) t += l + " ";
+    for (const std::string& l : s.common_gaze_lines) t += l + " ";
     t += "Why: with its midpoints matched, palpebra's lid shape depends on the gaze only through its globe contact: "
          "the cornea, turned with the eye, pushes the lid skin outward where it passes beneath. At the larger "
          "person-scaled angle that push takes the lid skin further from the scan's shape than at palpebra's own best "
@@ -349,12 +378,12 @@ Result<json> scan_section(const std::filesystem::path& folder, const Tick& tick)
          "palpebra's RMS against the angle is in rms_curve.";
     sec["at_person_scaled_gaze_note"] = t;
   }
-  if (!why_lines.empty()) {
+  if (!s.why_lines.empty()) {
     std::string why;
-    for (const std::string& l : why_lines) why += l + " ";
+    for (const std::string& l : s.why_lines) why += l + " ";
     char swing[32];
-    std::snprintf(swing, sizeof swing, "%.1f", lash_swing_mm);
-    if (blink_not_better)
+    std::snprintf(swing, sizeof swing, "%.1f", s.lash_swing_mm);
+    if (s.blink_not_better)
       why += "Why (blink shapes): at gaze 0 every method's contraction is 0, so all methods close the lids through the "
              "same closure path (blink_closure.cpp); they differ only in its per-vertex weights (palpebra: the "
              "geodesic band along the skin; waters-linear and eye-muscle: Waters' orbicularis sphincter field) and in "
@@ -363,11 +392,45 @@ Result<json> scan_section(const std::filesystem::path& folder, const Tick& tick)
              "down with the closing lid (up to " + std::string(swing) + " mm at their tips), so the lashes dominate the error. The gap is a "
              "matter of those weights, not of the gaze coupling palpebra adds; palpebra's shape parameters are not "
              "fitted to this scan. ";
-    if (gaze_not_better)
+    if (s.gaze_not_better)
       why += "Why (gaze shapes): see by_part for where the error lies; palpebra's shape parameters are not fitted to "
              "this scan. ";
     sec["not_below_why"] = why.substr(0, why.size() - 1);
   }
+}
+
+}  // namespace
+
+Result<json> scan_section(const std::filesystem::path& folder, const Tick& tick) {
+  json sec;
+  sec["path"] = folder.string();
+  const std::filesystem::path neutral_path = folder / "generic_neutral_mesh.obj";
+  if (!std::filesystem::exists(neutral_path)) {
+    sec["present"] = false;
+    sec["skipped_because"] = "the ICT-FaceKit head was not found at " + neutral_path.string();
+    return sec;
+  }
+  sec["present"] = true;
+  io::MeshLoadOptions lo;
+  lo.units = io::Units::cm;
+  Result<Head> head = load_ict_head(neutral_path, lo);
+  if (!head) return head.error();
+  describe_scan_method(sec);
+  Result<std::map<LidMethod, EyelidEngine>> blink_engines = thesis_engines(*head);
+  if (!blink_engines) return blink_engines.error();
+  tick("scan: ICT head rigged");
+  std::vector<uint32_t> eyeball_vertices;
+  for (const EyeRig& e : head->rig.eyes)
+    eyeball_vertices.insert(eyeball_vertices.end(), e.eyeball.vertices.begin(), e.eyeball.vertices.end());
+  json shapes = json::array();
+  ScanShortfalls shortfalls;
+  for (const ScanShape& sh : kShapes) {
+    Result<json> js = scan_shape(*head, sh, folder, lo, eyeball_vertices, *blink_engines, shortfalls, tick);
+    if (!js) return js.error();
+    shapes.push_back(*js);
+  }
+  sec["shapes"] = shapes;
+  shortfall_notes(shortfalls, sec);
   return sec;
 }
 

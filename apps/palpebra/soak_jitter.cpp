@@ -40,7 +40,7 @@ Result<SoakJitter> measure_soak_jitter(const Head& head, const EyelidEngine& eng
   for (long long i = 0; i < frames; ++i) {
     const auto t0 = std::chrono::steady_clock::now();
     const double c0 = thread_cpu_ns();
-    const LidState state = to_lid_state(behaviour->step());
+    const FrameState state = behaviour->step();  // the engine poses the frame as it is
     engine.pose(state, mesh);
     cpu[size_t(i)] = thread_cpu_ns() - c0;
     wall[size_t(i)] = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count();

@@ -41,8 +41,7 @@ using namespace palpebra;
 
 namespace {
 
-const std::array<LidMethod, 4> kMethods = {LidMethod::eyeball_only, LidMethod::waters_linear, LidMethod::eye_muscle,
-                                           LidMethod::palpebra};
+const std::array<LidMethod, 4> kMethods = all_lid_methods();
 const char* kPresets[] = {"thesis", "physiological"};
 
 // One panel of the (split) view: a method's engine, its posed mesh, its renderer.
@@ -227,7 +226,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "palpebra-viewer: --size '%s': expected WxH, e.g. 1280x720\n", size.c_str());
     return 2;
   }
-  auto method = parse_lid_method(method_name);
+  auto method = lid_method_from_name(method_name);
   if (!method) {
     std::fprintf(stderr, "palpebra-viewer: --method '%s': expected one of %s\n", method_name.c_str(),
                  lid_method_list().c_str());

@@ -54,6 +54,12 @@ class [[nodiscard]] Result<void> {
   std::optional<Error> e_;
 };
 
+// The error's message, or "" when `r` succeeded (for messages and tests).
+template <class T>
+std::string error_message(const Result<T>& r) {
+  return r ? std::string() : r.error().message;
+}
+
 // Implementations may throw Failure internally and convert it to an Error at the
 // public boundary; it never escapes a public function.
 struct Failure : std::runtime_error {

@@ -48,15 +48,6 @@ std::string behaviour_event_names(uint32_t e) {
   return out;
 }
 
-LidState to_lid_state(const FrameState& f) {
-  LidState s;
-  s.gaze = f.gaze;
-  s.blink = f.blink;
-  s.lid_pitch_deg = f.lid_pitch_deg;
-  s.expression = f.expression;
-  return s;
-}
-
 BehaviourEngine::BehaviourEngine(const BehaviourSpec& spec, const std::array<Eyeball, 2>& eyes)
     : spec_(spec),
       eyes_(eyes),
@@ -330,6 +321,7 @@ FrameState BehaviourEngine::step() {
   FrameState f;
   f.t_s = t;
   const double dip = spec_.switches.blink_eye_dip ? b.dip_deg : 0.0;
+  std::array<std::array<double, 2>, 2> lid_pitch{};
   for (int i = 0; i < 2; ++i) {
     const double nasal = eyes_[i].side == Side::left ? -1.0 : 1.0;  // toward the midline
     f.gaze.eye[i].yaw_deg = base[i].yaw_deg + fm.yaw_deg + nasal * dip * spec_.blink.dip_nasal_ratio;
@@ -337,14 +329,15 @@ FrameState BehaviourEngine::step() {
     f.gaze.eye[i].yaw_deg = std::clamp(f.gaze.eye[i].yaw_deg, -spec_.limits.horizontal_deg, spec_.limits.horizontal_deg);
     f.gaze.eye[i].pitch_deg = std::clamp(f.gaze.eye[i].pitch_deg, -spec_.limits.down_deg, spec_.limits.up_deg);
     const double lid = spec_.switches.lid_saccades ? lids_[i].step(t, base[i].pitch_deg) : base[i].pitch_deg;
-    f.lid_pitch_deg[i] = {lid, lid};
+    lid_pitch[i] = {lid, lid};
   }
   if (spec_.switches.lid_drift) {
     std::array<double, 4> d{};
     advance_lid_drift(t, d);
     for (int i = 0; i < 2; ++i)
-      for (int l = 0; l < 2; ++l) f.lid_pitch_deg[i][l] += d[2 * i + l];
+      for (int l = 0; l < 2; ++l) lid_pitch[i][l] += d[2 * i + l];
   }
+  f.lid_pitch_deg = lid_pitch;
   f.blink = {b.closure, b.closure};
   // Scheduled expressions (no random draws: the gaze and blink streams are untouched).
   if (!spec_.expressions.empty()) f.expression = expression_at(spec_.expressions, t);

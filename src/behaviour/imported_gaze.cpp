@@ -27,10 +27,12 @@ FrameState ImportedGazeAnimator::step(double t, const Gaze& gaze, const std::opt
       }
     }
   }
+  std::array<std::array<double, 2>, 2> lid_pitch{};
   for (int i = 0; i < 2; ++i) {
     const double lid = o_.lid_saccades ? lids_[i].step(t, gaze.eye[i].pitch_deg) : gaze.eye[i].pitch_deg;
-    f.lid_pitch_deg[i] = {lid, lid};
+    lid_pitch[i] = {lid, lid};
   }
+  f.lid_pitch_deg = lid_pitch;
   return f;
 }
 

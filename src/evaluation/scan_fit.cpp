@@ -7,6 +7,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "palpebra/lids/lid_method_traits.hpp"
+
 namespace palpebra {
 
 MarginDisplacement margin_displacement(const Mesh& rest, const Mesh& shape, const EyeRig& eye) {
@@ -59,7 +61,8 @@ struct GazeSample {
 
 Result<ScanFit> fit_scan_gaze(const Head& head, LidMethod method, Side eye, const Mesh& scan,
                               const std::vector<uint32_t>& region, const ScanFitOptions& o) {
-  if (method == LidMethod::eyeball_only) return Error{"fit_scan_gaze: eyeball-only moves no lids; use scan_baseline"};
+  if (!lid_method_traits(method).moves_lids())
+    return Error{std::string("fit_scan_gaze: ") + lid_method_name(method) + " moves no lids; use scan_baseline"};
   if (scan.positions.size() != head.mesh.positions.size())
     return Error{"fit_scan_gaze: the scan has " + std::to_string(scan.positions.size()) + " vertices, the head " +
                  std::to_string(head.mesh.positions.size())};

@@ -95,7 +95,7 @@ Ridge ridge_in_column(const Skin& skin, float x, float y_lo, float y_hi) {
 
 Result<std::array<BrowLine, 2>> find_brow_lines(const Head& head, const FaceFrame& frame) {
   Skin skin;
-  const std::vector<uint8_t> mask = expressions_detail::skin_vertex_mask(head);
+  const std::vector<uint8_t> mask = detail::skin_vertex_mask(head);
   const Mesh& mesh = head.mesh;
   for (const Triangle& t : mesh.triangles) {
     if (t[0] >= mask.size() || t[1] >= mask.size() || t[2] >= mask.size()) continue;

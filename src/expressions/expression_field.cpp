@@ -20,7 +20,7 @@ std::array<float, kSkinChannelCount> ExpressionField::intensities(const Expressi
 
 ExpressionField build_expression_field(const Head& head, const FaceMuscles& fm) {
   ExpressionField field;
-  const std::vector<uint8_t> skin = expressions_detail::skin_vertex_mask(head);
+  const std::vector<uint8_t> skin = detail::skin_vertex_mask(head);
   for (uint32_t v = 0; v < skin.size(); ++v) {
     if (!skin[v]) continue;
     const Vec3& p = head.mesh.positions[v];

@@ -57,7 +57,7 @@ Result<LinearMuscle> linear(const Vec3& v1, const Vec3& v2, double zone_deg, dou
   m.zone_deg = zone_deg;
   m.falloff_start_mm = double((v2 - v1).norm());
   m.falloff_finish_mm = m.falloff_start_mm + reach_below_mm;
-  if (const std::string e = validate_linear_muscle(m); !e.empty()) return Error{e};
+  if (Result<void> ok = validate_linear_muscle(m); !ok) return ok.error();
   return m;
 }
 
@@ -80,7 +80,7 @@ Result<FaceMuscles> place_face_muscles(const Head& head) {
   f.z = f.x.cross(f.y);
 
   Placer P{head, f, {}, {}};
-  const std::vector<uint8_t> mask = expressions_detail::skin_vertex_mask(head);
+  const std::vector<uint8_t> mask = detail::skin_vertex_mask(head);
   for (uint32_t v = 0; v < mask.size(); ++v)
     if (mask[v]) {
       P.skin.push_back(v);
@@ -190,8 +190,9 @@ Result<FaceMuscles> place_face_muscles(const Head& head) {
     o.semi_y_mm = 2.1 * r;
     o.depth_start_mm = 12;
     o.depth_finish_mm = 24;
-    if (const std::string e = validate_sphincter_muscle(o); !e.empty())
-      return Error{std::string("expression muscles, ") + side_name(side) + " orbicularis (orbital part): " + e};
+    if (const Result<void> ok = validate_sphincter_muscle(o); !ok)
+      return Error{std::string("expression muscles, ") + side_name(side) + " orbicularis (orbital part): " +
+                   ok.error().message};
     const Vec3 pc = P.at(*ck);
     const double per_k = double(o.displacement(pc, 1.0).norm());
     if (!(per_k > 1e-6))

@@ -1,7 +1,7 @@
 // Skin vertices of a rigged head.
 #include "skin_vertices.hpp"
 
-namespace palpebra::expressions_detail {
+namespace palpebra::detail {
 
 std::vector<uint8_t> skin_vertex_mask(const Head& head) {
   const Mesh& mesh = head.mesh;
@@ -26,4 +26,4 @@ std::vector<uint8_t> skin_vertex_mask(const Head& head) {
   return skin;
 }
 
-}  // namespace palpebra::expressions_detail
+}  // namespace palpebra::detail

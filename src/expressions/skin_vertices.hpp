@@ -7,9 +7,9 @@
 
 #include "palpebra/head/head_rig.hpp"
 
-namespace palpebra::expressions_detail {
+namespace palpebra::detail {
 
 // 1 per skin vertex of head.mesh.
 std::vector<uint8_t> skin_vertex_mask(const Head& head);
 
-}  // namespace palpebra::expressions_detail
+}  // namespace palpebra::detail

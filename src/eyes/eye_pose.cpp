@@ -5,9 +5,14 @@
 
 namespace palpebra {
 
-Quat eye_rotation(const Eyeball& eye, const EyeAngles& angles) {
-  return listing_rotation(eye.primary_direction.normalized(), eye_gaze_direction(eye, angles));
+EyeTurn eye_turn(const Eyeball& eye, const EyeAngles& angles) {
+  EyeTurn t;
+  t.gaze = eye_gaze_direction(eye, angles);
+  t.rotation = listing_rotation(eye.primary_direction.normalized(), t.gaze);
+  return t;
 }
+
+Quat eye_rotation(const Eyeball& eye, const EyeAngles& angles) { return eye_turn(eye, angles).rotation; }
 
 namespace {
 // p' = c + R·(p − c) for n consecutive points (and n' = R·n without the
@@ -27,10 +32,15 @@ void rotate_run(const Eigen::Matrix3f& R, const Vec3& c, const float* src, float
 }  // namespace
 
 void pose_eyeballs(const Mesh& rest, const std::array<Eyeball, 2>& eyes, const Gaze& gaze, Mesh& out) {
+  pose_eyeballs(rest, eyes, {eye_turn(eyes[0], gaze.eye[0]), eye_turn(eyes[1], gaze.eye[1])}, out);
+}
+
+void pose_eyeballs(const Mesh& rest, const std::array<Eyeball, 2>& eyes, const std::array<EyeTurn, 2>& turns,
+                   Mesh& out) {
   const bool normals = rest.normals.size() == rest.positions.size() && out.normals.size() == out.positions.size();
   for (int i = 0; i < 2; ++i) {
     const Eyeball& e = eyes[i];
-    const Eigen::Matrix3f R = eye_rotation(e, gaze.eye[i]).toRotationMatrix();
+    const Eigen::Matrix3f R = turns[size_t(i)].rotation.toRotationMatrix();
     // A globe's vertices are usually stored together: rotate each run of
     // consecutive indices in one loop.
     const std::vector<uint32_t>& vs = e.vertices;

@@ -64,18 +64,31 @@ float eyeball_signed_distance(const Eyeball& eye, const Vec3& gaze, const Vec3& 
   return eyeball_surface(eye, gaze).signed_distance(p - eye.centre);
 }
 
-EyeballSurface eyeball_surface(const Eyeball& eye, const Vec3& gaze) {
+namespace {
+EyeballSurface surface_with_axis(const Eyeball& eye, const Vec3& gaze, const Vec3& axis) {
   EyeballSurface s;
   s.radius_mm = eye.radius_mm;
   s.cornea_offset_mm = cornea_centre_offset(eye);
   s.cornea_radius_mm = eye.cornea_radius_mm;
   s.gaze = gaze;
-  s.axis = turned_optical_axis(eye, gaze);
+  s.axis = axis;
   if (eye.profile) {
     s.measured = true;
     s.profile = *eye.profile;
   }
   return s;
+}
+}  // namespace
+
+EyeballSurface eyeball_surface(const Eyeball& eye, const Vec3& gaze) {
+  return surface_with_axis(eye, gaze, turned_optical_axis(eye, gaze));
+}
+
+EyeballSurface eyeball_surface(const Eyeball& eye, const Vec3& gaze, const Quat& listing) {
+  // turned_optical_axis with the rotation given.
+  const Vec3 primary = eye.primary_direction.normalized(), optical = eye.optical_axis.normalized();
+  const bool on_axis = (optical - primary).squaredNorm() < 1e-12f;
+  return surface_with_axis(eye, gaze, on_axis ? gaze : Vec3((listing * optical).normalized()));
 }
 
 float eyeball_surface_radius(const Eyeball& eye, const Vec3& gaze, const Vec3& dir) {

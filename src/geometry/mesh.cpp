@@ -337,29 +337,29 @@ void update_normals(Mesh& mesh, const NormalUpdate& u) {
   }
 }
 
-std::string validate_mesh(const Mesh& m) {
+Result<void> validate_mesh(const Mesh& m) {
   std::ostringstream err;
   const size_t nv = m.positions.size();
-  if (!m.normals.empty() && m.normals.size() != nv) return "normals count differs from positions count";
-  if (!m.uvs.empty() && m.uvs.size() != nv) return "uvs count differs from positions count";
+  if (!m.normals.empty() && m.normals.size() != nv) return Error{"normals count differs from positions count"};
+  if (!m.uvs.empty() && m.uvs.size() != nv) return Error{"uvs count differs from positions count"};
   if (!m.triangle_part.empty() && m.triangle_part.size() != m.triangles.size())
-    return "triangle_part count differs from triangle count";
+    return Error{"triangle_part count differs from triangle count"};
   for (size_t v = 0; v < nv; ++v)
     if (!m.positions[v].allFinite()) {
       err << "vertex " << v << " has a non-finite coordinate";
-      return err.str();
+      return Error{err.str()};
     }
   for (size_t f = 0; f < m.triangles.size(); ++f)
     for (uint32_t v : m.triangles[f])
       if (v >= nv) {
         err << "triangle " << f << " refers to vertex " << v << ", but there are only " << nv << " vertices";
-        return err.str();
+        return Error{err.str()};
       }
   for (size_t f = 0; f < m.triangle_part.size(); ++f)
     if (m.triangle_part[f] >= std::max<size_t>(m.parts.size(), 1)) {
       err << "triangle " << f << " refers to part " << m.triangle_part[f] << ", but there are only "
           << m.parts.size() << " parts";
-      return err.str();
+      return Error{err.str()};
     }
   return {};
 }

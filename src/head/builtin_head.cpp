@@ -46,9 +46,9 @@ Head make_builtin_head(const BuiltinHeadOptions& options) {
   const Eyeball eye_l = left_eyeball();
 
   // Left half of the skin: grid, lid patch, zipper.
-  const head_detail::EyeRegionPatch patch = head_detail::make_eye_region_patch(eye_l, lid_edge);
+  const detail::EyeRegionPatch patch = detail::make_eye_region_patch(eye_l, lid_edge);
   size_t grid_count = 0;
-  head_detail::HalfSkin half = head_detail::make_half_skin(patch.positions, patch.outer_ring, grid_count);
+  detail::HalfSkin half = detail::make_half_skin(patch.positions, patch.outer_ring, grid_count);
   const uint32_t patch_base = static_cast<uint32_t>(grid_count);
   for (const Triangle& t : patch.triangles)
     half.triangles.push_back({t[0] + patch_base, t[1] + patch_base, t[2] + patch_base});
@@ -74,7 +74,7 @@ Head make_builtin_head(const BuiltinHeadOptions& options) {
   for (size_t v = 0; v < m.positions.size(); ++v) m.uvs[v] = skin_uv(m.positions[v]);
 
   // Globes: the left one built, the right one its mirror.
-  const Mesh globe_l = head_detail::make_eyeball_mesh(eye_l);
+  const Mesh globe_l = detail::make_eyeball_mesh(eye_l);
   Mesh globe_r = globe_l;
   for (Vec3& p : globe_r.positions) p = mirrored(p);
   for (Triangle& t : globe_r.triangles) std::swap(t[1], t[2]);

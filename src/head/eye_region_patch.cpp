@@ -25,7 +25,7 @@
 #include "head_surface.hpp"
 #include "mesh_stitching.hpp"
 
-namespace palpebra::head_detail {
+namespace palpebra::detail {
 
 namespace {
 
@@ -519,4 +519,4 @@ EyeRegionPatch make_eye_region_patch(const Eyeball& eye, float lid_edge_mm) {
   return patch;
 }
 
-}  // namespace palpebra::head_detail
+}  // namespace palpebra::detail

@@ -23,7 +23,7 @@
 #include "palpebra/eyes/eyeball.hpp"
 #include "palpebra/geometry/mesh.hpp"
 
-namespace palpebra::head_detail {
+namespace palpebra::detail {
 
 inline constexpr float kLidClearanceMm = 0.05f;   // conjunctiva to globe at rest
 inline constexpr float kMarginThicknessMm = 2.0f; // posterior to anterior margin
@@ -47,4 +47,4 @@ struct EyeRegionPatch {
 // diagonals stay under about 1.15·lid_edge_mm).
 EyeRegionPatch make_eye_region_patch(const Eyeball& eye, float lid_edge_mm);
 
-}  // namespace palpebra::head_detail
+}  // namespace palpebra::detail

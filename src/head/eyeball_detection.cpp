@@ -155,12 +155,9 @@ Result<void> check_not_welded(const Mesh& mesh, const Components& comps, const s
   return Error{m.str()};
 }
 
-}  // namespace
-
-Result<std::array<Eyeball, 2>> detect_eyeballs(const Mesh& mesh) {
-  if (std::string why = validate_mesh(mesh); !why.empty())
-    return Error{"cannot detect eyeballs: invalid mesh: " + why + ", expected a valid mesh"};
-  const Components comps = connected_components(mesh);
+// One piece per connected component: its used vertices, whether most of its
+// triangles are in eye parts, its sphere fit and whether it is a globe shell.
+std::vector<Piece> component_pieces(const Mesh& mesh, const Components& comps) {
   std::vector<Piece> pieces(comps.count);
   std::vector<char> used(mesh.vertex_count(), 0);
   for (const Triangle& t : mesh.triangles)
@@ -178,7 +175,6 @@ Result<std::array<Eyeball, 2>> detect_eyeballs(const Mesh& mesh) {
     ++all_tris[c];
     if (p < mesh.parts.size() && is_eye_kind(mesh.parts[p].kind)) ++eye_tris[c];
   }
-
   std::vector<Vec3> points;
   for (uint32_t c = 0; c < comps.count; ++c) {
     Piece& piece = pieces[c];
@@ -192,9 +188,12 @@ Result<std::array<Eyeball, 2>> detect_eyeballs(const Mesh& mesh) {
     const bool by_kind = piece.eye_kind && f.rms_residual < kEyePartRms * f.radius;
     piece.shell = is_geometric_shell(points, f) || by_kind;
   }
-  if (Result<void> w = check_not_welded(mesh, comps, pieces); !w) return w.error();
+  return pieces;
+}
 
-  // Group shells whose centres lie within kMergeMm (single linkage, in index order).
+// Shells whose centres lie within kMergeMm, grouped (single linkage, in index
+// order); each group's primary is its largest shell.
+std::vector<Group> group_shells(std::vector<Piece>& pieces) {
   std::vector<Group> groups;
   for (int c = 0; c < static_cast<int>(pieces.size()); ++c) {
     if (!pieces[c].shell) continue;
@@ -216,7 +215,11 @@ Result<std::array<Eyeball, 2>> detect_eyeballs(const Mesh& mesh) {
     for (int c : g.pieces)
       if (g.primary < 0 || pieces[c].fit.radius > pieces[g.primary].fit.radius) g.primary = c;
   }
-  // Eye-part pieces nested in a globe (pupil discs, corneal caps) join it.
+  return groups;
+}
+
+// Eye-part pieces nested in a globe (pupil discs, corneal caps) join it.
+void join_nested_eye_parts(const Mesh& mesh, std::vector<Piece>& pieces, std::vector<Group>& groups) {
   for (int c = 0; c < static_cast<int>(pieces.size()); ++c) {
     Piece& piece = pieces[c];
     if (piece.shell || !piece.eye_kind || piece.vertices.empty()) continue;
@@ -232,8 +235,12 @@ Result<std::array<Eyeball, 2>> detect_eyeballs(const Mesh& mesh) {
       }
     }
   }
-  // Unnamed pieces round about an axis in the front of a globe (an iris disc,
-  // a pupil disc, a corneal cap) join it too.
+}
+
+// Unnamed pieces round about an axis in the front of a globe (an iris disc,
+// a pupil disc, a corneal cap) join it too.
+void join_round_front_pieces(const Mesh& mesh, std::vector<Piece>& pieces, std::vector<Group>& groups) {
+  std::vector<Vec3> points;
   for (int c = 0; c < static_cast<int>(pieces.size()); ++c) {
     Piece& piece = pieces[c];
     if (piece.shell || piece.group >= 0 || piece.vertices.size() < 4) continue;
@@ -246,76 +253,115 @@ Result<std::array<Eyeball, 2>> detect_eyeballs(const Mesh& mesh) {
         break;
       }
   }
+}
+
+// The two groups with the most vertices (stable in group order), or why there
+// are not two.
+Result<std::array<int, 2>> two_largest_groups(std::vector<Group>& groups, const std::vector<Piece>& pieces) {
   for (Group& g : groups)
     for (int c : g.pieces) g.vertex_count += pieces[c].vertices.size();
-
   if (groups.empty()) return Error{"no eyeball found: expected two separate, near-spherical parts"};
   if (groups.size() == 1) return Error{"found one eye: expected two separate, near-spherical parts"};
   std::vector<int> order(groups.size());
   for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
   std::stable_sort(order.begin(), order.end(),
                    [&](int a, int b) { return groups[a].vertex_count > groups[b].vertex_count; });
+  return std::array<int, 2>{order[0], order[1]};
+}
 
-  std::array<Eyeball, 2> eyes;
-  for (int k = 0; k < 2; ++k) {
-    const Group& g = groups[order[k]];
-    const SphereFit& f = pieces[g.primary].fit;
-    Eyeball e;
-    e.centre = f.centre;
-    e.radius_mm = f.radius;
-    for (int c : g.pieces) e.vertices.insert(e.vertices.end(), pieces[c].vertices.begin(), pieces[c].vertices.end());
-    std::sort(e.vertices.begin(), e.vertices.end());
-    // Line of sight: toward the iris / cornea / pupil.
-    Vec3 sum = Vec3::Zero();
-    size_t n = 0;
-    for (size_t fi = 0; fi < mesh.triangle_count(); ++fi) {
-      const uint16_t p = mesh.part_of(fi);
-      const PartKind kind = p < mesh.parts.size() ? mesh.parts[p].kind : PartKind::other;
-      if (kind != PartKind::iris && kind != PartKind::cornea && kind != PartKind::pupil) continue;
-      const uint32_t v0 = mesh.triangles[fi][0];
-      if (pieces[comps.component[v0]].group != order[k]) continue;
-      for (uint32_t v : mesh.triangles[fi]) sum += mesh.positions[v];
-      n += 3;
-    }
-    if (n == 0)
-      for (int c : g.pieces)
-        if (c != g.primary)
-          for (uint32_t v : pieces[c].vertices) {
-            sum += mesh.positions[v];
-            ++n;
-          }
-    Vec3 dir = Vec3::UnitZ();
-    if (n > 0) {
-      const Vec3 front = sum / static_cast<float>(n);
-      const Vec3 d = front - e.centre;
-      if (d.norm() > 1e-3f * e.radius_mm) dir = d.normalized();
-      // Centre of rotation: the centre of the posterior sclera, fitted to the
-      // largest shell's vertices behind the plane through the centre normal to
-      // the line of sight (twice, the second time about the first result), so
-      // that a corneal bulge or a front that is not spherical does not pull the
-      // centre forward (ICT-FaceKit: 1.2 mm behind the whole-shell fit).
-      for (int pass = 0; pass < 2; ++pass) {
-        points.clear();
-        for (uint32_t v : pieces[g.primary].vertices)
-          if ((mesh.positions[v] - e.centre).dot(dir) < 0) points.push_back(mesh.positions[v]);
-        if (points.size() < kMinVertices) break;
-        const SphereFit back = fit_sphere(points);
-        if (!back.ok || !(back.radius >= kMinRadiusMm && back.radius <= kMaxRadiusMm) ||
-            (back.centre - f.centre).norm() > 0.25f * f.radius)
-          break;
-        const Vec3 d2 = front - back.centre;
-        if (d2.norm() <= 1e-3f * back.radius) break;
-        e.centre = back.centre;
-        e.radius_mm = back.radius;
-        dir = d2.normalized();
-      }
-    }
-    e.primary_direction = dir;
-    Vec3 up = Vec3::UnitY() - Vec3::UnitY().dot(dir) * dir;
-    if (up.norm() < 1e-4f) up = Vec3::UnitZ() - Vec3::UnitZ().dot(dir) * dir;
-    e.up = up.normalized();
-    eyes[k] = std::move(e);
+// The mean of the group's iris, cornea and pupil triangles' corners, or else of
+// its pieces other than the primary shell; false when it has neither.
+bool front_of_group(const Mesh& mesh, const Components& comps, const std::vector<Piece>& pieces, const Group& g,
+                    int group, Vec3& front) {
+  Vec3 sum = Vec3::Zero();
+  size_t n = 0;
+  for (size_t fi = 0; fi < mesh.triangle_count(); ++fi) {
+    const uint16_t p = mesh.part_of(fi);
+    const PartKind kind = p < mesh.parts.size() ? mesh.parts[p].kind : PartKind::other;
+    if (kind != PartKind::iris && kind != PartKind::cornea && kind != PartKind::pupil) continue;
+    const uint32_t v0 = mesh.triangles[fi][0];
+    if (pieces[comps.component[v0]].group != group) continue;
+    for (uint32_t v : mesh.triangles[fi]) sum += mesh.positions[v];
+    n += 3;
   }
+  if (n == 0)
+    for (int c : g.pieces)
+      if (c != g.primary)
+        for (uint32_t v : pieces[c].vertices) {
+          sum += mesh.positions[v];
+          ++n;
+        }
+  if (n == 0) return false;
+  front = sum / static_cast<float>(n);
+  return true;
+}
+
+// Centre of rotation: the centre of the posterior sclera, fitted to the
+// largest shell's vertices behind the plane through the centre normal to the
+// line of sight (twice, the second time about the first result), so that a
+// corneal bulge or a front that is not spherical does not pull the centre
+// forward (ICT-FaceKit: 1.2 mm behind the whole-shell fit). Updates the
+// eye's centre, radius and line of sight `dir`.
+void fit_posterior_centre(const Mesh& mesh, const Piece& primary, const Vec3& front, Eyeball& e, Vec3& dir) {
+  const SphereFit& f = primary.fit;
+  std::vector<Vec3> points;
+  for (int pass = 0; pass < 2; ++pass) {
+    points.clear();
+    for (uint32_t v : primary.vertices)
+      if ((mesh.positions[v] - e.centre).dot(dir) < 0) points.push_back(mesh.positions[v]);
+    if (points.size() < kMinVertices) break;
+    const SphereFit back = fit_sphere(points);
+    if (!back.ok || !(back.radius >= kMinRadiusMm && back.radius <= kMaxRadiusMm) ||
+        (back.centre - f.centre).norm() > 0.25f * f.radius)
+      break;
+    const Vec3 d2 = front - back.centre;
+    if (d2.norm() <= 1e-3f * back.radius) break;
+    e.centre = back.centre;
+    e.radius_mm = back.radius;
+    dir = d2.normalized();
+  }
+}
+
+// The eyeball of group `group`: its vertices, its centre and radius (the
+// posterior sclera's), its line of sight (toward the iris / cornea / pupil)
+// and its up.
+Eyeball globe_of(const Mesh& mesh, const Components& comps, const std::vector<Piece>& pieces,
+                 const std::vector<Group>& groups, int group) {
+  const Group& g = groups[size_t(group)];
+  const SphereFit& f = pieces[g.primary].fit;
+  Eyeball e;
+  e.centre = f.centre;
+  e.radius_mm = f.radius;
+  for (int c : g.pieces) e.vertices.insert(e.vertices.end(), pieces[c].vertices.begin(), pieces[c].vertices.end());
+  std::sort(e.vertices.begin(), e.vertices.end());
+  Vec3 dir = Vec3::UnitZ();
+  if (Vec3 front; front_of_group(mesh, comps, pieces, g, group, front)) {
+    const Vec3 d = front - e.centre;
+    if (d.norm() > 1e-3f * e.radius_mm) dir = d.normalized();
+    fit_posterior_centre(mesh, pieces[g.primary], front, e, dir);
+  }
+  e.primary_direction = dir;
+  Vec3 up = Vec3::UnitY() - Vec3::UnitY().dot(dir) * dir;
+  if (up.norm() < 1e-4f) up = Vec3::UnitZ() - Vec3::UnitZ().dot(dir) * dir;
+  e.up = up.normalized();
+  return e;
+}
+
+}  // namespace
+
+Result<std::array<Eyeball, 2>> detect_eyeballs(const Mesh& mesh) {
+  if (const Result<void> ok = validate_mesh(mesh); !ok)
+    return Error{"cannot detect eyeballs: invalid mesh: " + ok.error().message + ", expected a valid mesh"};
+  const Components comps = connected_components(mesh);
+  std::vector<Piece> pieces = component_pieces(mesh, comps);
+  if (Result<void> w = check_not_welded(mesh, comps, pieces); !w) return w.error();
+  std::vector<Group> groups = group_shells(pieces);
+  join_nested_eye_parts(mesh, pieces, groups);
+  join_round_front_pieces(mesh, pieces, groups);
+  const Result<std::array<int, 2>> largest = two_largest_groups(groups, pieces);
+  if (!largest) return largest.error();
+  std::array<Eyeball, 2> eyes;
+  for (int k = 0; k < 2; ++k) eyes[size_t(k)] = globe_of(mesh, comps, pieces, groups, (*largest)[size_t(k)]);
   if (eyes[0].centre.x() < eyes[1].centre.x()) std::swap(eyes[0], eyes[1]);
   eyes[0].side = Side::left;
   eyes[1].side = Side::right;

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <string>
 
-namespace palpebra::head_detail {
+namespace palpebra::detail {
 
 namespace {
 
@@ -137,4 +137,4 @@ Mesh make_eyeball_mesh(const Eyeball& eye) {
   return m;
 }
 
-}  // namespace palpebra::head_detail
+}  // namespace palpebra::detail

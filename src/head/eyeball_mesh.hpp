@@ -4,7 +4,7 @@
 #include "palpebra/eyes/eyeball.hpp"
 #include "palpebra/geometry/mesh.hpp"
 
-namespace palpebra::head_detail {
+namespace palpebra::detail {
 
 // Anatomical sizes of the visible eye that Eyeball does not carry.
 inline constexpr float kIrisRadiusMm = 6.0f;    // iris about 12 mm across
@@ -24,4 +24,4 @@ inline constexpr float kPupilRadiusMm = 1.75f;  // pupil 3.5 mm at rest
 // Positions, triangles and UVs only (normals are computed on the assembled head).
 Mesh make_eyeball_mesh(const Eyeball& eye);
 
-}  // namespace palpebra::head_detail
+}  // namespace palpebra::detail

@@ -8,7 +8,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace palpebra::head_detail {
+namespace palpebra::detail {
 
 namespace {
 
@@ -152,4 +152,4 @@ Vec3 project_to_skin(const Vec3& start) {
   return p;
 }
 
-}  // namespace palpebra::head_detail
+}  // namespace palpebra::detail

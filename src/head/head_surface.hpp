@@ -9,7 +9,7 @@
 
 #include "palpebra/geometry/vec.hpp"
 
-namespace palpebra::head_detail {
+namespace palpebra::detail {
 
 // The skin field at p (roughly a signed distance near the surface, mm).
 float head_field(const Vec3& p);
@@ -23,4 +23,4 @@ float outermost_skin_hit(const Vec3& origin, const Vec3& dir, float t_min, float
 // The point of the skin near p: Newton steps along the field's gradient.
 Vec3 project_to_skin(const Vec3& p);
 
-}  // namespace palpebra::head_detail
+}  // namespace palpebra::detail

@@ -5,7 +5,7 @@
 
 #include <limits>
 
-namespace palpebra::head_detail {
+namespace palpebra::detail {
 
 void join_rings(std::span<const Vec3> P, std::span<const uint32_t> a, std::span<const uint32_t> b,
                 std::vector<Triangle>& out) {
@@ -51,4 +51,4 @@ void zipper_loops(std::span<const Vec3> P, std::span<const uint32_t> outer, std:
   }
 }
 
-}  // namespace palpebra::head_detail
+}  // namespace palpebra::detail

@@ -10,7 +10,7 @@
 
 #include "palpebra/geometry/mesh.hpp"
 
-namespace palpebra::head_detail {
+namespace palpebra::detail {
 
 // Joins ring a and ring b of equal count n, where vertex i of a faces vertex i of
 // b, and the quad (a[i], a[i+1], b[i+1], b[i]) is counter-clockwise seen from
@@ -26,4 +26,4 @@ void join_rings(std::span<const Vec3> positions, std::span<const uint32_t> a, st
 void zipper_loops(std::span<const Vec3> positions, std::span<const uint32_t> outer, std::span<const uint32_t> inner,
                   std::vector<Triangle>& out);
 
-}  // namespace palpebra::head_detail
+}  // namespace palpebra::detail

@@ -8,7 +8,7 @@
 #include "mesh_stitching.hpp"
 #include "palpebra/geometry/topology.hpp"
 
-namespace palpebra::head_detail {
+namespace palpebra::detail {
 
 namespace {
 
@@ -171,4 +171,4 @@ HalfSkin make_half_skin(std::span<const Vec3> window_positions, std::span<const 
   return half;
 }
 
-}  // namespace palpebra::head_detail
+}  // namespace palpebra::detail

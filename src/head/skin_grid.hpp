@@ -14,7 +14,7 @@
 
 #include "palpebra/geometry/mesh.hpp"
 
-namespace palpebra::head_detail {
+namespace palpebra::detail {
 
 struct HalfSkin {
   std::vector<Vec3> positions;
@@ -30,4 +30,4 @@ struct HalfSkin {
 HalfSkin make_half_skin(std::span<const Vec3> window_positions, std::span<const uint32_t> window,
                         size_t& grid_vertex_count);
 
-}  // namespace palpebra::head_detail
+}  // namespace palpebra::detail

@@ -7,6 +7,7 @@
 #include "palpebra/io/behaviour_spec_file.hpp"
 
 #include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <cstring>
@@ -15,6 +16,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <span>
 #include <sstream>
 #include <toml++/toml.h>
 
@@ -231,6 +233,78 @@ class JsonBuilder {
   Value root_;
 };
 
+// ---- the sections of plain fields: each field's key in the file and the
+// member it sets, in the order the file's fields are checked and listed.
+template <class S, class T>
+struct Field {
+  const char* key;
+  T S::*member;
+};
+
+constexpr Field<BehaviourSwitches, bool> kSwitchFields[] = {
+    {"blinks", &BehaviourSwitches::blinks},
+    {"gaze_evoked_blinks", &BehaviourSwitches::gaze_evoked_blinks},
+    {"lid_saccades", &BehaviourSwitches::lid_saccades},
+    {"micro_movements", &BehaviourSwitches::micro_movements},
+    {"blink_eye_dip", &BehaviourSwitches::blink_eye_dip},
+    {"lid_drift", &BehaviourSwitches::lid_drift},
+};
+constexpr Field<GazeLimits, double> kLimitFields[] = {
+    {"horizontal_deg", &GazeLimits::horizontal_deg},
+    {"up_deg", &GazeLimits::up_deg},
+    {"down_deg", &GazeLimits::down_deg},
+};
+constexpr Field<MainSequence, double> kMainSequenceFields[] = {
+    {"duration_slope_ms_per_deg", &MainSequence::duration_slope_ms_per_deg},
+    {"duration_intercept_ms", &MainSequence::duration_intercept_ms},
+    {"peak_velocity_max_deg_s", &MainSequence::peak_velocity_max_deg_s},
+    {"peak_velocity_scale_deg", &MainSequence::peak_velocity_scale_deg},
+};
+constexpr Field<BlinkParams, double> kBlinkFields[] = {
+    {"rate_per_min", &BlinkParams::rate_per_min},
+    {"interval_log_sigma", &BlinkParams::interval_log_sigma},
+    {"closing_ms_primary", &BlinkParams::closing_ms_primary},
+    {"closing_ms_up30", &BlinkParams::closing_ms_up30},
+    {"closing_ms_down30", &BlinkParams::closing_ms_down30},
+    {"closing_jitter", &BlinkParams::closing_jitter},
+    {"hold_ms", &BlinkParams::hold_ms},
+    {"opening_ratio", &BlinkParams::opening_ratio},
+    {"opening_ratio_jitter", &BlinkParams::opening_ratio_jitter},
+    {"dip_min_deg", &BlinkParams::dip_min_deg},
+    {"dip_max_deg", &BlinkParams::dip_max_deg},
+    {"dip_nasal_ratio", &BlinkParams::dip_nasal_ratio},
+};
+constexpr Field<LidSaccadeParams, double> kLidFields[] = {
+    {"latency_ms", &LidSaccadeParams::latency_ms},
+    {"down_gain", &LidSaccadeParams::down_gain},
+    {"up_gain", &LidSaccadeParams::up_gain},
+    {"down_velocity_limit_deg_s", &LidSaccadeParams::down_velocity_limit_deg_s},
+    {"up_velocity_limit_deg_s", &LidSaccadeParams::up_velocity_limit_deg_s},
+    {"settle_time_constant_ms", &LidSaccadeParams::settle_time_constant_ms},
+};
+constexpr Field<FixationalParams, double> kFixationalFields[] = {
+    {"drift_rms_deg", &FixationalParams::drift_rms_deg},
+    {"grid_hz", &FixationalParams::grid_hz},
+    {"microsaccade_rate_hz", &FixationalParams::microsaccade_rate_hz},
+    {"microsaccade_min_deg", &FixationalParams::microsaccade_min_deg},
+    {"microsaccade_max_deg", &FixationalParams::microsaccade_max_deg},
+};
+constexpr Field<PursuitParams, double> kPursuitFields[] = {
+    {"gain", &PursuitParams::gain},
+    {"catch_up_threshold_deg", &PursuitParams::catch_up_threshold_deg},
+    {"refractory_ms", &PursuitParams::refractory_ms},
+};
+constexpr Field<GazeEvokedBlinkParams, double> kGazeEvokedFields[] = {
+    {"threshold_deg", &GazeEvokedBlinkParams::threshold_deg},
+    {"base_probability", &GazeEvokedBlinkParams::base_probability},
+    {"slope_per_deg", &GazeEvokedBlinkParams::slope_per_deg},
+    {"max_probability", &GazeEvokedBlinkParams::max_probability},
+};
+constexpr Field<LidDriftParams, double> kLidDriftFields[] = {
+    {"rms_deg", &LidDriftParams::rms_deg},
+    {"time_constant_s", &LidDriftParams::time_constant_s},
+};
+
 // ---- the walker
 class Reader {
  public:
@@ -246,6 +320,9 @@ class Reader {
 
   // Checks that every key of `t` is in `known`.
   void only(const Value& t, const std::string& field, std::initializer_list<const char*> known) const {
+    only(t, field, std::span<const char* const>(known.begin(), known.size()));
+  }
+  void only(const Value& t, const std::string& field, std::span<const char* const> known) const {
     for (const auto& [k, v] : t.table) {
       bool ok = false;
       for (const char* n : known) ok = ok || k == n;
@@ -277,6 +354,20 @@ class Reader {
       if (v->type != Value::Type::boolean) fail(*v, join(field, key), "expected true or false");
       out = v->boolean;
     }
+  }
+  void plain(const Value& t, const std::string& field, const char* key, double& out) const { number(t, field, key, out); }
+  void plain(const Value& t, const std::string& field, const char* key, bool& out) const { boolean(t, field, key, out); }
+  // A table of plain fields (the section tables below): only its fields, each
+  // read into its member when present.
+  template <class S, class T, size_t N>
+  void section(const Value& root, const char* name, S& out, const Field<S, T> (&fields)[N]) const {
+    const Value* v = find(root, name);
+    if (!v) return;
+    const Value& t = table(*v, name);
+    std::array<const char*, N> keys;
+    for (size_t i = 0; i < N; ++i) keys[i] = fields[i].key;
+    only(t, name, keys);
+    for (const Field<S, T>& f : fields) plain(t, name, f.key, out.*f.member);
   }
   Vec3 point(const Value& v, const std::string& field) const {
     if (v.type != Value::Type::array || v.array.size() != 3) fail(v, field, "expected an array of 3 numbers (mm)");
@@ -327,93 +418,15 @@ class Reader {
         s.blink_times_s.push_back(v->array[i].number);
       }
     }
-    if (const Value* v = find(root, "switches")) {
-      const Value& t = table(*v, "switches");
-      only(t, "switches", {"blinks", "gaze_evoked_blinks", "lid_saccades", "micro_movements", "blink_eye_dip", "lid_drift"});
-      boolean(t, "switches", "blinks", s.switches.blinks);
-      boolean(t, "switches", "gaze_evoked_blinks", s.switches.gaze_evoked_blinks);
-      boolean(t, "switches", "lid_saccades", s.switches.lid_saccades);
-      boolean(t, "switches", "micro_movements", s.switches.micro_movements);
-      boolean(t, "switches", "blink_eye_dip", s.switches.blink_eye_dip);
-      boolean(t, "switches", "lid_drift", s.switches.lid_drift);
-    }
-    if (const Value* v = find(root, "limits")) {
-      const Value& t = table(*v, "limits");
-      only(t, "limits", {"horizontal_deg", "up_deg", "down_deg"});
-      number(t, "limits", "horizontal_deg", s.limits.horizontal_deg);
-      number(t, "limits", "up_deg", s.limits.up_deg);
-      number(t, "limits", "down_deg", s.limits.down_deg);
-    }
-    if (const Value* v = find(root, "main_sequence")) {
-      const Value& t = table(*v, "main_sequence");
-      only(t, "main_sequence", {"duration_slope_ms_per_deg", "duration_intercept_ms", "peak_velocity_max_deg_s",
-                                "peak_velocity_scale_deg"});
-      number(t, "main_sequence", "duration_slope_ms_per_deg", s.main_sequence.duration_slope_ms_per_deg);
-      number(t, "main_sequence", "duration_intercept_ms", s.main_sequence.duration_intercept_ms);
-      number(t, "main_sequence", "peak_velocity_max_deg_s", s.main_sequence.peak_velocity_max_deg_s);
-      number(t, "main_sequence", "peak_velocity_scale_deg", s.main_sequence.peak_velocity_scale_deg);
-    }
-    if (const Value* v = find(root, "blink")) {
-      const Value& t = table(*v, "blink");
-      BlinkParams& b = s.blink;
-      only(t, "blink", {"rate_per_min", "interval_log_sigma", "closing_ms_primary", "closing_ms_up30",
-                        "closing_ms_down30", "closing_jitter", "hold_ms", "opening_ratio", "opening_ratio_jitter",
-                        "dip_min_deg", "dip_max_deg", "dip_nasal_ratio"});
-      number(t, "blink", "rate_per_min", b.rate_per_min);
-      number(t, "blink", "interval_log_sigma", b.interval_log_sigma);
-      number(t, "blink", "closing_ms_primary", b.closing_ms_primary);
-      number(t, "blink", "closing_ms_up30", b.closing_ms_up30);
-      number(t, "blink", "closing_ms_down30", b.closing_ms_down30);
-      number(t, "blink", "closing_jitter", b.closing_jitter);
-      number(t, "blink", "hold_ms", b.hold_ms);
-      number(t, "blink", "opening_ratio", b.opening_ratio);
-      number(t, "blink", "opening_ratio_jitter", b.opening_ratio_jitter);
-      number(t, "blink", "dip_min_deg", b.dip_min_deg);
-      number(t, "blink", "dip_max_deg", b.dip_max_deg);
-      number(t, "blink", "dip_nasal_ratio", b.dip_nasal_ratio);
-    }
-    if (const Value* v = find(root, "lid")) {
-      const Value& t = table(*v, "lid");
-      only(t, "lid", {"latency_ms", "down_gain", "up_gain", "down_velocity_limit_deg_s", "up_velocity_limit_deg_s",
-                      "settle_time_constant_ms"});
-      number(t, "lid", "latency_ms", s.lid.latency_ms);
-      number(t, "lid", "down_gain", s.lid.down_gain);
-      number(t, "lid", "up_gain", s.lid.up_gain);
-      number(t, "lid", "down_velocity_limit_deg_s", s.lid.down_velocity_limit_deg_s);
-      number(t, "lid", "up_velocity_limit_deg_s", s.lid.up_velocity_limit_deg_s);
-      number(t, "lid", "settle_time_constant_ms", s.lid.settle_time_constant_ms);
-    }
-    if (const Value* v = find(root, "fixational")) {
-      const Value& t = table(*v, "fixational");
-      only(t, "fixational", {"drift_rms_deg", "grid_hz", "microsaccade_rate_hz", "microsaccade_min_deg",
-                             "microsaccade_max_deg"});
-      number(t, "fixational", "drift_rms_deg", s.fixational.drift_rms_deg);
-      number(t, "fixational", "grid_hz", s.fixational.grid_hz);
-      number(t, "fixational", "microsaccade_rate_hz", s.fixational.microsaccade_rate_hz);
-      number(t, "fixational", "microsaccade_min_deg", s.fixational.microsaccade_min_deg);
-      number(t, "fixational", "microsaccade_max_deg", s.fixational.microsaccade_max_deg);
-    }
-    if (const Value* v = find(root, "pursuit")) {
-      const Value& t = table(*v, "pursuit");
-      only(t, "pursuit", {"gain", "catch_up_threshold_deg", "refractory_ms"});
-      number(t, "pursuit", "gain", s.pursuit.gain);
-      number(t, "pursuit", "catch_up_threshold_deg", s.pursuit.catch_up_threshold_deg);
-      number(t, "pursuit", "refractory_ms", s.pursuit.refractory_ms);
-    }
-    if (const Value* v = find(root, "gaze_evoked")) {
-      const Value& t = table(*v, "gaze_evoked");
-      only(t, "gaze_evoked", {"threshold_deg", "base_probability", "slope_per_deg", "max_probability"});
-      number(t, "gaze_evoked", "threshold_deg", s.gaze_evoked.threshold_deg);
-      number(t, "gaze_evoked", "base_probability", s.gaze_evoked.base_probability);
-      number(t, "gaze_evoked", "slope_per_deg", s.gaze_evoked.slope_per_deg);
-      number(t, "gaze_evoked", "max_probability", s.gaze_evoked.max_probability);
-    }
-    if (const Value* v = find(root, "lid_drift")) {
-      const Value& t = table(*v, "lid_drift");
-      only(t, "lid_drift", {"rms_deg", "time_constant_s"});
-      number(t, "lid_drift", "rms_deg", s.lid_drift.rms_deg);
-      number(t, "lid_drift", "time_constant_s", s.lid_drift.time_constant_s);
-    }
+    section(root, "switches", s.switches, kSwitchFields);
+    section(root, "limits", s.limits, kLimitFields);
+    section(root, "main_sequence", s.main_sequence, kMainSequenceFields);
+    section(root, "blink", s.blink, kBlinkFields);
+    section(root, "lid", s.lid, kLidFields);
+    section(root, "fixational", s.fixational, kFixationalFields);
+    section(root, "pursuit", s.pursuit, kPursuitFields);
+    section(root, "gaze_evoked", s.gaze_evoked, kGazeEvokedFields);
+    section(root, "lid_drift", s.lid_drift, kLidDriftFields);
     if (const Value* v = find(root, "idle")) {
       const Value& t = table(*v, "idle");
       // Starts from the mode's parameters; the file overrides some.

@@ -76,7 +76,7 @@ ContractionTable table_from(const json& j, const std::string& field) {
   t.pitch_deg = numbers(j.value("pitch_deg", json()), field + ".pitch_deg");
   t.contraction = numbers(j.value("contraction", json()), field + ".contraction");
   if (j.contains("residual_mm")) t.residual_mm = numbers(j["residual_mm"], field + ".residual_mm");
-  if (std::string e = validate_contraction_table(t); !e.empty()) throw Failure(field + ": " + e);
+  if (const Result<void> ok = validate_contraction_table(t); !ok) throw Failure(field + ": " + ok.error().message);
   check_table_bounds(t, field);
   return t;
 }
@@ -138,7 +138,7 @@ Result<Calibration> parse_calibration_json(std::string_view text, const std::str
       const json& jm = methods[i];
       if (!jm.is_object() || !jm.contains("method") || !jm["method"].is_string())
         throw Failure(base + ".method: expected a method name");
-      const auto m = parse_lid_method(jm["method"].get<std::string>());
+      const Result<LidMethod> m = lid_method_from_name(jm["method"].get<std::string>());
       if (!m) throw Failure(base + ".method: unknown method '" + jm["method"].get<std::string>() + "'; expected one of " + lid_method_list());
       MethodCalibration mc;
       mc.method = *m;
@@ -150,7 +150,7 @@ Result<Calibration> parse_calibration_json(std::string_view text, const std::str
       }
       c.methods.push_back(mc);
     }
-    if (std::string e = validate_calibration(c); !e.empty()) throw Failure(e);
+    if (const Result<void> ok = validate_calibration(c); !ok) throw Failure(ok.error().message);
     return c;
   } catch (const Failure& f) {
     return Error{name + ": " + f.what()};

@@ -124,10 +124,8 @@ int add_mesh(BufferBuilder& bb, const Mesh& mesh, const SubMesh& sub, const Vec3
   return int(model.meshes.size() - 1);
 }
 
-}  // namespace
-
-Result<void> write_animated_glb(const std::filesystem::path& path, const Head& head, const AnimationClip& clip) {
-  const Mesh& mesh = head.mesh;
+// A clip's frame counts agree; the error says what does not.
+Result<void> check_clip(const std::filesystem::path& path, const AnimationClip& clip) {
   const size_t frames = clip.eye_rotations.size();
   if (frames == 0) return Error{path.string() + ": the animation has no frames"};
   if (!(clip.fps > 0)) return Error{path.string() + ": the frame rate must be positive"};
@@ -135,14 +133,25 @@ Result<void> write_animated_glb(const std::filesystem::path& path, const Head& h
   const size_t K = clip.basis.deltas.size();
   for (const auto& w : clip.weights)
     if (w.size() != K) return Error{path.string() + ": a frame's weight count differs from the number of targets"};
+  return {};
+}
 
-  // Which sub-mesh each vertex belongs to: 0 head, 1 left eye, 2 right eye.
+// The mesh split into three sub-meshes: 0 head, 1 left eye, 2 right eye, and
+// each mesh vertex's local index in each (-1 where it is not used).
+struct SplitMesh {
+  std::array<SubMesh, 3> subs;
+  std::vector<std::array<int32_t, 3>> local_of;
+};
+
+SplitMesh split_head_and_eyes(const Head& head) {
+  const Mesh& mesh = head.mesh;
+  // Which sub-mesh each vertex belongs to.
   std::vector<int> owner(mesh.positions.size(), 0);
   for (int e = 0; e < 2; ++e)
     for (uint32_t v : head.rig.eyes[e].eyeball.vertices) owner[v] = 1 + e;
   const size_t parts = std::max<size_t>(1, mesh.parts.size());
-  std::array<SubMesh, 3> subs;
-  std::vector<int32_t> local(mesh.positions.size(), -1);
+  SplitMesh split;
+  std::array<SubMesh, 3>& subs = split.subs;
   std::vector<int> tri_owner(mesh.triangles.size());
   for (size_t f = 0; f < mesh.triangles.size(); ++f) {
     const Triangle& t = mesh.triangles[f];
@@ -152,7 +161,8 @@ Result<void> write_animated_glb(const std::filesystem::path& path, const Head& h
   std::vector<char> used(mesh.positions.size() * 3, 0);
   for (size_t f = 0; f < mesh.triangles.size(); ++f)
     for (uint32_t v : mesh.triangles[f]) used[v * 3 + size_t(tri_owner[f])] = 1;
-  std::vector<std::array<int32_t, 3>> local_of(mesh.positions.size(), {-1, -1, -1});
+  std::vector<std::array<int32_t, 3>>& local_of = split.local_of;
+  local_of.assign(mesh.positions.size(), {-1, -1, -1});
   for (uint32_t v = 0; v < mesh.positions.size(); ++v)
     for (int s = 0; s < 3; ++s)
       if (used[v * 3 + size_t(s)]) {
@@ -164,83 +174,87 @@ Result<void> write_animated_glb(const std::filesystem::path& path, const Head& h
     const int s = tri_owner[f];
     for (uint32_t v : mesh.triangles[f]) subs[size_t(s)].indices[mesh.part_of(f)].push_back(uint32_t(local_of[v][size_t(s)]));
   }
+  return split;
+}
 
-  tinygltf::Model model;
+// An empty model with its one buffer and a material per part of `mesh`.
+std::vector<int> start_model(tinygltf::Model& model, const Mesh& mesh) {
   model.asset.version = "2.0";
   model.asset.generator = "palpebra 0.1.0";
   model.buffers.resize(1);
-  BufferBuilder bb{model};
+  const size_t parts = std::max<size_t>(1, mesh.parts.size());
   std::vector<int> materials;
   for (size_t p = 0; p < parts; ++p)
     materials.push_back(material_for(model, p < mesh.parts.size() ? mesh.parts[p] : Part{"default", PartKind::other}));
+  return materials;
+}
 
-  // Head mesh with sparse morph targets on POSITION.
-  const int head_mesh = add_mesh(bb, mesh, subs[0], Vec3::Zero(), "head", materials);
-  {
-    tinygltf::Mesh& hm = model.meshes[size_t(head_mesh)];
-    std::vector<uint32_t> idx;
-    std::vector<size_t> basis_slot;
-    for (size_t i = 0; i < clip.basis.vertices.size(); ++i) {
-      const int32_t l = local_of[clip.basis.vertices[i]][0];
-      if (l >= 0) {
-        idx.push_back(uint32_t(l));
-        basis_slot.push_back(i);
-      }
-    }
-    // Sparse indices must increase strictly.
-    std::vector<size_t> order(idx.size());
-    for (size_t i = 0; i < order.size(); ++i) order[i] = i;
-    std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return idx[a] < idx[b]; });
-    std::vector<uint32_t> sorted_idx(idx.size());
-    for (size_t i = 0; i < order.size(); ++i) sorted_idx[i] = idx[order[i]];
-    const int idx_view = sorted_idx.empty() ? -1 : bb.view(sorted_idx.data(), sorted_idx.size() * 4);
-    tinygltf::Value::Array names;
-    std::vector<std::map<std::string, int>> targets;
-    for (size_t k = 0; k < K; ++k) {
-      std::vector<float> vals(sorted_idx.size() * 3);
-      for (size_t i = 0; i < order.size(); ++i)
-        for (int c = 0; c < 3; ++c) vals[i * 3 + size_t(c)] = float(clip.basis.deltas[k][basis_slot[order[i]]][c] * kMetresPerMm);
-      std::vector<double> mn, mx;
-      bounds(vals, mn, mx);
-      for (int c = 0; c < 3; ++c) {  // the unlisted vertices are 0
-        mn[size_t(c)] = std::min(mn[size_t(c)], 0.0);
-        mx[size_t(c)] = std::max(mx[size_t(c)], 0.0);
-      }
-      tinygltf::Accessor a;
-      a.bufferView = -1;
-      a.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
-      a.type = TINYGLTF_TYPE_VEC3;
-      a.count = subs[0].vertices.size();
-      a.minValues = mn;
-      a.maxValues = mx;
-      if (!sorted_idx.empty()) {
-        a.sparse.isSparse = true;
-        a.sparse.count = int(sorted_idx.size());
-        a.sparse.indices.bufferView = idx_view;
-        a.sparse.indices.byteOffset = 0;
-        a.sparse.indices.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
-        a.sparse.values.bufferView = bb.view(vals.data(), vals.size() * 4);
-        a.sparse.values.byteOffset = 0;
-      }
-      model.accessors.push_back(a);
-      targets.push_back({{"POSITION", int(model.accessors.size() - 1)}});
-      names.emplace_back(clip.basis.names[k]);
-    }
-    for (auto& prim : hm.primitives) prim.targets = targets;
-    if (K > 0) {
-      hm.weights.assign(K, 0.0);
-      tinygltf::Value::Object extras;
-      extras["targetNames"] = tinygltf::Value(names);
-      hm.extras = tinygltf::Value(extras);
+// The clip's morph basis as sparse POSITION targets of the head mesh (glTF
+// metres), with their names in the mesh's extras.
+void add_morph_targets(BufferBuilder& bb, int head_mesh, const AnimationClip& clip, const SplitMesh& split) {
+  tinygltf::Model& model = bb.model;
+  const size_t K = clip.basis.deltas.size();
+  tinygltf::Mesh& hm = model.meshes[size_t(head_mesh)];
+  std::vector<uint32_t> idx;
+  std::vector<size_t> basis_slot;
+  for (size_t i = 0; i < clip.basis.vertices.size(); ++i) {
+    const int32_t l = split.local_of[clip.basis.vertices[i]][0];
+    if (l >= 0) {
+      idx.push_back(uint32_t(l));
+      basis_slot.push_back(i);
     }
   }
-  std::array<int, 2> eye_mesh{-1, -1};
-  for (int e = 0; e < 2; ++e)
-    if (!subs[size_t(1 + e)].vertices.empty())
-      eye_mesh[size_t(e)] = add_mesh(bb, mesh, subs[size_t(1 + e)], head.rig.eyes[size_t(e)].eyeball.centre,
-                                     e == 0 ? "eye_left" : "eye_right", materials);
+  // Sparse indices must increase strictly.
+  std::vector<size_t> order(idx.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return idx[a] < idx[b]; });
+  std::vector<uint32_t> sorted_idx(idx.size());
+  for (size_t i = 0; i < order.size(); ++i) sorted_idx[i] = idx[order[i]];
+  const int idx_view = sorted_idx.empty() ? -1 : bb.view(sorted_idx.data(), sorted_idx.size() * 4);
+  tinygltf::Value::Array names;
+  std::vector<std::map<std::string, int>> targets;
+  for (size_t k = 0; k < K; ++k) {
+    std::vector<float> vals(sorted_idx.size() * 3);
+    for (size_t i = 0; i < order.size(); ++i)
+      for (int c = 0; c < 3; ++c) vals[i * 3 + size_t(c)] = float(clip.basis.deltas[k][basis_slot[order[i]]][c] * kMetresPerMm);
+    std::vector<double> mn, mx;
+    bounds(vals, mn, mx);
+    for (int c = 0; c < 3; ++c) {  // the unlisted vertices are 0
+      mn[size_t(c)] = std::min(mn[size_t(c)], 0.0);
+      mx[size_t(c)] = std::max(mx[size_t(c)], 0.0);
+    }
+    tinygltf::Accessor a;
+    a.bufferView = -1;
+    a.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
+    a.type = TINYGLTF_TYPE_VEC3;
+    a.count = split.subs[0].vertices.size();
+    a.minValues = mn;
+    a.maxValues = mx;
+    if (!sorted_idx.empty()) {
+      a.sparse.isSparse = true;
+      a.sparse.count = int(sorted_idx.size());
+      a.sparse.indices.bufferView = idx_view;
+      a.sparse.indices.byteOffset = 0;
+      a.sparse.indices.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
+      a.sparse.values.bufferView = bb.view(vals.data(), vals.size() * 4);
+      a.sparse.values.byteOffset = 0;
+    }
+    model.accessors.push_back(a);
+    targets.push_back({{"POSITION", int(model.accessors.size() - 1)}});
+    names.emplace_back(clip.basis.names[k]);
+  }
+  for (auto& prim : hm.primitives) prim.targets = targets;
+  if (K > 0) {
+    hm.weights.assign(K, 0.0);
+    tinygltf::Value::Object extras;
+    extras["targetNames"] = tinygltf::Value(names);
+    hm.extras = tinygltf::Value(extras);
+  }
+}
 
-  // Nodes: a root holding the head and the two eyes.
+// The scene: a root (node 0) holding the head (node 1) and the eyes at their
+// centres. Returns each eye's node (-1 for an eye without a mesh).
+std::array<int, 2> add_scene(tinygltf::Model& model, const Head& head, int head_mesh, const std::array<int, 2>& eye_mesh) {
   tinygltf::Node root, head_node;
   root.name = "palpebra";
   head_node.name = "head";
@@ -265,8 +279,27 @@ Result<void> write_animated_glb(const std::filesystem::path& path, const Head& h
   scene.nodes.push_back(0);
   model.scenes.push_back(scene);
   model.defaultScene = 0;
+  return eye_node;
+}
 
-  // The animation.
+// One channel of the animation: `output` sampled at the frame times `input`.
+void add_channel(tinygltf::Animation& anim, int input, int output, int node, const char* path) {
+  tinygltf::AnimationSampler s;
+  s.input = input;
+  s.output = output;
+  s.interpolation = "LINEAR";
+  anim.samplers.push_back(s);
+  tinygltf::AnimationChannel ch;
+  ch.sampler = int(anim.samplers.size() - 1);
+  ch.target_node = node;
+  ch.target_path = path;
+  anim.channels.push_back(ch);
+}
+
+// The animation: each eye node's rotation and the head's morph weights per frame.
+void add_animation(BufferBuilder& bb, const AnimationClip& clip, const std::array<int, 2>& eye_node) {
+  const size_t frames = clip.eye_rotations.size();
+  const size_t K = clip.basis.deltas.size();
   std::vector<float> times(frames);
   for (size_t f = 0; f < frames; ++f) times[f] = float(double(f) / clip.fps);
   tinygltf::Animation anim;
@@ -283,34 +316,38 @@ Result<void> write_animated_glb(const std::filesystem::path& path, const Head& h
       q[f * 4 + 2] = r.z();
       q[f * 4 + 3] = r.w();
     }
-    tinygltf::AnimationSampler s;
-    s.input = t_acc;
-    s.output = bb.accessor(bb.view(q.data(), q.size() * 4), TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC4, frames);
-    s.interpolation = "LINEAR";
-    anim.samplers.push_back(s);
-    tinygltf::AnimationChannel ch;
-    ch.sampler = int(anim.samplers.size() - 1);
-    ch.target_node = eye_node[size_t(e)];
-    ch.target_path = "rotation";
-    anim.channels.push_back(ch);
+    add_channel(anim, t_acc,
+                bb.accessor(bb.view(q.data(), q.size() * 4), TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC4, frames),
+                eye_node[size_t(e)], "rotation");
   }
   if (K > 0) {
     std::vector<float> w(frames * K);
     for (size_t f = 0; f < frames; ++f)
       for (size_t k = 0; k < K; ++k) w[f * K + k] = clip.weights[f][k];
-    tinygltf::AnimationSampler s;
-    s.input = t_acc;
-    s.output = bb.accessor(bb.view(w.data(), w.size() * 4), TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_SCALAR, frames * K);
-    s.interpolation = "LINEAR";
-    anim.samplers.push_back(s);
-    tinygltf::AnimationChannel ch;
-    ch.sampler = int(anim.samplers.size() - 1);
-    ch.target_node = 1;
-    ch.target_path = "weights";
-    anim.channels.push_back(ch);
+    add_channel(anim, t_acc,
+                bb.accessor(bb.view(w.data(), w.size() * 4), TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_SCALAR,
+                            frames * K),
+                1, "weights");
   }
-  model.animations.push_back(anim);
+  bb.model.animations.push_back(anim);
+}
 
+}  // namespace
+
+Result<void> write_animated_glb(const std::filesystem::path& path, const Head& head, const AnimationClip& clip) {
+  if (Result<void> ok = check_clip(path, clip); !ok) return ok;
+  const SplitMesh split = split_head_and_eyes(head);
+  tinygltf::Model model;
+  const std::vector<int> materials = start_model(model, head.mesh);
+  BufferBuilder bb{model};
+  const int head_mesh = add_mesh(bb, head.mesh, split.subs[0], Vec3::Zero(), "head", materials);
+  add_morph_targets(bb, head_mesh, clip, split);
+  std::array<int, 2> eye_mesh{-1, -1};
+  for (int e = 0; e < 2; ++e)
+    if (!split.subs[size_t(1 + e)].vertices.empty())
+      eye_mesh[size_t(e)] = add_mesh(bb, head.mesh, split.subs[size_t(1 + e)], head.rig.eyes[size_t(e)].eyeball.centre,
+                                     e == 0 ? "eye_left" : "eye_right", materials);
+  add_animation(bb, clip, add_scene(model, head, head_mesh, eye_mesh));
   tinygltf::TinyGLTF writer;
   std::ostringstream out;
   if (!writer.WriteGltfSceneToStream(&model, out, false, true))

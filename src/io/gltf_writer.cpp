@@ -27,8 +27,8 @@ using gltf_buffer::add_view;
 }  // namespace
 
 Result<std::string> encode_gltf(const Mesh& mesh, GltfContainer container) {
-  if (std::string why = validate_mesh(mesh); !why.empty())
-    return Error{"cannot write glTF: invalid mesh: " + why + ", expected a valid mesh"};
+  if (const Result<void> ok = validate_mesh(mesh); !ok)
+    return Error{"cannot write glTF: invalid mesh: " + ok.error().message + ", expected a valid mesh"};
   if (mesh.triangles.empty()) return Error{"cannot write glTF: the mesh has no triangles, expected at least one"};
   const size_t nv = mesh.vertex_count();
   if (nv > std::numeric_limits<uint32_t>::max()) return Error{"cannot write glTF: too many vertices, expected < 2^32"};

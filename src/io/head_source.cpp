@@ -14,7 +14,7 @@ Result<Mesh> load_head_mesh(const HeadSource& s) {
   if (is_builtin_head(s.head)) return make_builtin_head().mesh;
   MeshLoadOptions options;
   if (!s.units.empty()) {
-    options.units = parse_units(s.units);
+    options.units = units_from_name(s.units);
     if (!options.units) return Error{"--units '" + s.units + "': expected mm, cm or m"};
   }
   return load_mesh(s.head, options);

@@ -20,7 +20,7 @@ std::string lower_extension(const std::filesystem::path& path) {
 
 }  // namespace
 
-std::optional<Units> parse_units(std::string_view s) {
+std::optional<Units> units_from_name(std::string_view s) {
   if (s == "mm") return Units::mm;
   if (s == "cm") return Units::cm;
   if (s == "m") return Units::m;

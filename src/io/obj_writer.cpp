@@ -32,8 +32,8 @@ std::string one_line(const std::string& name) {
 }  // namespace
 
 Result<void> write_obj(const Mesh& mesh, std::ostream& out, Units units) {
-  if (std::string why = validate_mesh(mesh); !why.empty())
-    return Error{"cannot write OBJ: invalid mesh: " + why + ", expected a valid mesh"};
+  if (const Result<void> ok = validate_mesh(mesh); !ok)
+    return Error{"cannot write OBJ: invalid mesh: " + ok.error().message + ", expected a valid mesh"};
   const float scale = static_cast<float>(1.0 / millimetres_per(units));
   const bool uv = !mesh.uvs.empty(), nrm = !mesh.normals.empty();
   std::string s;

@@ -88,7 +88,8 @@ Result<void> closure_weights_sphincter(const Mesh& rest, const EyeRig& rig, EyeL
   s.semi_y_mm = 0.5 * std::abs(up.y() - lo.y()) + 12.0;
   s.depth_start_mm = 10;
   s.depth_finish_mm = 18;
-  if (const std::string e = validate_sphincter_muscle(s); !e.empty()) return Error{"orbicularis placement: " + e};
+  if (const Result<void> ok = validate_sphincter_muscle(s); !ok)
+    return Error{"orbicularis placement: " + ok.error().message};
   // Scale so every margin vertex but the canthi has weight >= 1.
   double f_ref = std::numeric_limits<double>::infinity();
   for (const auto* m : {&rig.upper_margin, &rig.lower_margin})

@@ -33,11 +33,7 @@ struct Solver {
   const std::vector<uint32_t> no_clearance{};
 
   EyeMeasurement measure(double pitch, double ku, double kl) {
-    detail::EyeDrive d;
-    d.angles = EyeAngles{0, pitch};
-    d.gaze = eye_gaze_direction(head.rig.eyes[eye].eyeball, d.angles);
-    d.k_upper = ku;
-    d.k_lower = kl;
+    const detail::EyeDrive d = detail::eye_drive(head.rig.eyes[eye].eyeball, EyeAngles{0, pitch}, ku, kl);
     data.pose_eye(head, eye, d, work);
     return measure_eye(head.mesh, work, head.rig.eyes[eye], d.angles, no_clearance);
   }
@@ -118,7 +114,72 @@ std::string row_name(const CalibrationTargets& t, size_t i) {
   return m.str();
 }
 
+// The tables' range and unit for a method, before any row is solved.
+MethodCalibration empty_tables(LidMethod method) {
+  const LidMethodTraits& traits = lid_method_traits(method);
+  MethodCalibration mc;
+  mc.method = method;
+  for (auto& e : mc.eyes)
+    for (ContractionTable* t : {&e.upper, &e.lower}) {
+      t->k_min = traits.k_min;
+      t->k_max = traits.k_max;
+      t->unit = traits.contraction_unit;
+    }
+  return mc;
+}
+
 }  // namespace
+
+namespace detail {
+
+Result<MethodCalibration> calibrate_method(const Head& head, const EngineData& data,
+                                           const CalibrationTargets& targets) {
+  const LidMethod method = data.method;
+  MethodCalibration mc = empty_tables(method);
+  if (!lid_method_traits(method).moves_lids()) return mc;
+  const double k_min = lid_method_traits(method).k_min, k_max = lid_method_traits(method).k_max;
+  const std::string unit = lid_method_traits(method).contraction_unit;
+  Mesh work = head.mesh;
+  for (int e = 0; e < 2; ++e) {
+    Solver s{head, data, e, work};
+    EyeCalibration& ec = mc.eyes[e];
+    double ku_prev = 0, kl_prev = 0;
+    for (size_t i = 0; i < targets.rows.size(); ++i) {
+      const CalibrationRow& row = targets.rows[i];
+      double ku = s.thesis_inverse(true, row.upper_mm, ku_prev), kl = s.thesis_inverse(false, row.lower_mm, kl_prev);
+      double ru = 0, rl = 0;
+      for (int round = 0; round < 6; ++round) {
+        ku = s.solve([&](double k) { return s.measure(row.pitch_deg, k, kl).upper_lid_mm - row.upper_mm; }, ku,
+                     k_min, k_max, ru);
+        kl = s.solve([&](double k) { return s.measure(row.pitch_deg, ku, k).lower_lid_mm - row.lower_mm; }, kl,
+                     k_min, k_max, rl);
+        const EyeMeasurement m = s.measure(row.pitch_deg, ku, kl);
+        ru = m.upper_lid_mm - row.upper_mm;
+        rl = m.lower_lid_mm - row.lower_mm;
+        if (std::abs(ru) < kSolveTolMm && std::abs(rl) < kSolveTolMm) break;
+      }
+      for (auto [lid, r] : {std::pair<const char*, double>{"upper", ru}, {"lower", rl}})
+        if (!(std::abs(r) <= 0.05)) {
+          std::ostringstream m;
+          m << "calibrate " << lid_method_name(method) << ", " << side_name(Side(e)) << " eye, " << lid << " lid, "
+            << row_name(targets, i) << ": cannot reach the target within the muscle's range [" << k_min << ", "
+            << k_max << "] " << unit << " (off by " << r << " mm)";
+          return Error{m.str()};
+        }
+      ec.upper.pitch_deg.push_back(row.pitch_deg);
+      ec.upper.contraction.push_back(ku);
+      ec.upper.residual_mm.push_back(ru);
+      ec.lower.pitch_deg.push_back(row.pitch_deg);
+      ec.lower.contraction.push_back(kl);
+      ec.lower.residual_mm.push_back(rl);
+      ku_prev = ku;
+      kl_prev = kl;
+    }
+  }
+  return mc;
+}
+
+}  // namespace detail
 
 Result<Calibration> calibrate(const Head& head, const std::vector<LidMethod>& methods,
                               const CalibrationTargets& targets) {
@@ -129,62 +190,15 @@ Result<Calibration> calibrate(const Head& head, const std::vector<LidMethod>& me
   cal.targets = targets.rows;
   for (LidMethod method : methods) {
     if (cal.find(method)) continue;
-    MethodCalibration mc;
-    mc.method = method;
-    double k_min, k_max;
-    std::string unit;
-    detail::EngineData::contraction_range(method, k_min, k_max, unit);
-    for (auto& e : mc.eyes)
-      for (ContractionTable* t : {&e.upper, &e.lower}) {
-        t->k_min = k_min;
-        t->k_max = k_max;
-        t->unit = unit;
-      }
-    if (method == LidMethod::eyeball_only) {
-      cal.methods.push_back(std::move(mc));
+    if (!lid_method_traits(method).moves_lids()) {
+      cal.methods.push_back(empty_tables(method));
       continue;
     }
     auto built = detail::EngineData::build(head, method);
     if (!built) return Error{std::string("calibrate ") + lid_method_name(method) + ": " + built.error().message};
-    const detail::EngineData& data = *built;
-    Mesh work = head.mesh;
-    for (int e = 0; e < 2; ++e) {
-      Solver s{head, data, e, work};
-      EyeCalibration& ec = mc.eyes[e];
-      double ku_prev = 0, kl_prev = 0;
-      for (size_t i = 0; i < targets.rows.size(); ++i) {
-        const CalibrationRow& row = targets.rows[i];
-        double ku = s.thesis_inverse(true, row.upper_mm, ku_prev), kl = s.thesis_inverse(false, row.lower_mm, kl_prev);
-        double ru = 0, rl = 0;
-        for (int round = 0; round < 6; ++round) {
-          ku = s.solve([&](double k) { return s.measure(row.pitch_deg, k, kl).upper_lid_mm - row.upper_mm; }, ku,
-                       k_min, k_max, ru);
-          kl = s.solve([&](double k) { return s.measure(row.pitch_deg, ku, k).lower_lid_mm - row.lower_mm; }, kl,
-                       k_min, k_max, rl);
-          const EyeMeasurement m = s.measure(row.pitch_deg, ku, kl);
-          ru = m.upper_lid_mm - row.upper_mm;
-          rl = m.lower_lid_mm - row.lower_mm;
-          if (std::abs(ru) < kSolveTolMm && std::abs(rl) < kSolveTolMm) break;
-        }
-        for (auto [lid, r] : {std::pair<const char*, double>{"upper", ru}, {"lower", rl}})
-          if (!(std::abs(r) <= 0.05)) {
-            std::ostringstream m;
-            m << "calibrate " << lid_method_name(method) << ", " << side_name(Side(e)) << " eye, " << lid << " lid, "
-              << row_name(targets, i) << ": cannot reach the target within the muscle's range [" << k_min << ", "
-              << k_max << "] " << unit << " (off by " << r << " mm)";
-            return Error{m.str()};
-          }
-        ec.upper.pitch_deg.push_back(row.pitch_deg);
-        ec.upper.contraction.push_back(ku);
-        ec.upper.residual_mm.push_back(ru);
-        ec.lower.pitch_deg.push_back(row.pitch_deg);
-        ec.lower.contraction.push_back(kl);
-        ec.lower.residual_mm.push_back(rl);
-        ku_prev = ku;
-        kl_prev = kl;
-      }
-    }
-    cal.methods.push_back(std::move(mc));
+    Result<MethodCalibration> mc = detail::calibrate_method(head, *built, targets);
+    if (!mc) return mc.error();
+    cal.methods.push_back(std::move(*mc));
   }
   return cal;
 }

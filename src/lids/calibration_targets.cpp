@@ -92,20 +92,20 @@ const MethodCalibration* Calibration::find(LidMethod method) const {
   return nullptr;
 }
 
-std::string validate_calibration(const Calibration& c) {
+Result<void> validate_calibration(const Calibration& c) {
   for (size_t i = 0; i < c.methods.size(); ++i) {
     const MethodCalibration& m = c.methods[i];
     for (size_t j = 0; j < i; ++j)
       if (c.methods[j].method == m.method)
-        return "methods[" + std::to_string(i) + "] (" + lid_method_name(m.method) + "): method appears twice";
+        return Error{"methods[" + std::to_string(i) + "] (" + lid_method_name(m.method) + "): method appears twice"};
     for (Side s : {Side::left, Side::right}) {
       const EyeCalibration& e = m.eyes[static_cast<int>(s)];
       const std::pair<const char*, const ContractionTable*> tables[] = {{"upper", &e.upper}, {"lower", &e.lower}};
       for (const auto& [lid, t] : tables) {
-        const std::string err = validate_contraction_table(*t);
-        if (!err.empty())
-          return "methods[" + std::to_string(i) + "] (" + lid_method_name(m.method) + ")." + side_name(s) + "." + lid +
-                 ": " + err;
+        const Result<void> ok = validate_contraction_table(*t);
+        if (!ok)
+          return Error{"methods[" + std::to_string(i) + "] (" + lid_method_name(m.method) + ")." + side_name(s) + "." +
+                       lid + ": " + ok.error().message};
       }
     }
   }

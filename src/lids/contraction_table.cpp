@@ -7,26 +7,26 @@
 
 namespace palpebra {
 
-std::string validate_contraction_table(const ContractionTable& t) {
+Result<void> validate_contraction_table(const ContractionTable& t) {
   std::ostringstream e;
   if (t.pitch_deg.size() != t.contraction.size()) {
     e << "pitch_deg has " << t.pitch_deg.size() << " rows but contraction has " << t.contraction.size();
-    return e.str();
+    return Error{e.str()};
   }
   if (!t.residual_mm.empty() && t.residual_mm.size() != t.pitch_deg.size()) {
     e << "residual_mm has " << t.residual_mm.size() << " rows, expected " << t.pitch_deg.size() << " or none";
-    return e.str();
+    return Error{e.str()};
   }
-  if (!(t.k_min <= t.k_max)) return "k_min must not exceed k_max";
+  if (!(t.k_min <= t.k_max)) return Error{"k_min must not exceed k_max"};
   for (size_t i = 0; i < t.pitch_deg.size(); ++i) {
     if (!std::isfinite(t.pitch_deg[i]) || !std::isfinite(t.contraction[i])) {
       e << "row " << i + 1 << ": pitch_deg and contraction must be finite";
-      return e.str();
+      return Error{e.str()};
     }
     if (i > 0 && !(t.pitch_deg[i] > t.pitch_deg[i - 1])) {
       e << "row " << i + 1 << ": pitch_deg " << t.pitch_deg[i] << " must be greater than the previous row's "
         << t.pitch_deg[i - 1];
-      return e.str();
+      return Error{e.str()};
     }
   }
   return {};

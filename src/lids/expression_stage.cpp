@@ -67,14 +67,12 @@ void solve_expression_lids(const Head& head, EngineData& data) {
     const EyeRig& rig = head.rig.eyes[size_t(e)];
     LidExpressionDrive& L = data.expression.lids[size_t(e)];
     L = {};
-    if (data.method == LidMethod::eyeball_only) continue;  // its lids do not move with the muscles
+    if (!lid_method_traits(data.method).moves_lids()) continue;  // its lids do not move with the muscles
     const EyeCalibration& t = data.tables[size_t(e)];
     L.k_primary_upper = contraction_at(t.upper, 0);
     L.k_primary_lower = contraction_at(t.lower, 0);
     const MarginPoint mu = margin_midpoint(head.mesh, rig, true), ml = margin_midpoint(head.mesh, rig, false);
-    EyeDrive d;
-    d.angles = EyeAngles{0, 0};
-    d.gaze = eye_gaze_direction(rig.eyeball, d.angles);
+    EyeDrive d = eye_drive(rig.eyeball, EyeAngles{0, 0}, L.k_primary_upper, L.k_primary_lower);
     // Vertical displacement of one lid's margin midpoint with its contraction
     // offset by dk from primary (the other lid at primary).
     auto lift = [&](bool upper, double dk) {

@@ -38,8 +38,8 @@ Result<void> setup_eye_muscle(const Mesh& rest, const EyeRig& rig, EyeLids& lids
       }
     }
     if (!found) m.insertion = margin_midpoint(rest, rig, up).at(rest.positions) + (up ? H : -H) * F.y;
-    const std::string err = validate_eye_muscle(m);
-    if (!err.empty()) return Error{std::string("eye-muscle placement: ") + err};
+    const Result<void> ok = validate_eye_muscle(m);
+    if (!ok) return Error{std::string("eye-muscle placement: ") + ok.error().message};
   }
   lids.unit_upper.resize(R.vertices.size());
   lids.unit_lower.resize(R.vertices.size());
@@ -51,8 +51,6 @@ Result<void> setup_eye_muscle(const Mesh& rest, const EyeRig& rig, EyeLids& lids
     lids.unit_upper[i] = EyeMuscle::displacement(share, a, lids.upper_eye_muscle.direction(p, R.band[i]));
     lids.unit_lower[i] = EyeMuscle::displacement(1 - share, a, lids.lower_eye_muscle.direction(p, R.band[i]));
   }
-  lids.contraction_min = -30;
-  lids.contraction_max = 30;
   return {};
 }
 

@@ -14,15 +14,6 @@ namespace palpebra {
 
 namespace detail {
 
-void EngineData::contraction_range(LidMethod method, double& k_min, double& k_max, std::string& unit) {
-  switch (method) {
-    case LidMethod::palpebra: k_min = -60, k_max = 60, unit = "deg"; return;
-    case LidMethod::waters_linear: k_min = -40, k_max = 40, unit = "mm"; return;
-    case LidMethod::eye_muscle: k_min = -30, k_max = 30, unit = "mm"; return;
-    case LidMethod::eyeball_only: k_min = 0, k_max = 0, unit = "none"; return;
-  }
-}
-
 namespace {
 template <class T>
 void keep_entries(std::vector<T>& v, const std::vector<uint8_t>& keep) {
@@ -70,10 +61,25 @@ void keep_only_moving(EyeLids& L) {
   keep_entries(L.upper_slot, keep);
   keep_entries(L.lower_slot, keep);
 }
+
+// The method's set-up (lid_method_traits.hpp): the gaze-stage weights of its
+// lid model, then its closure weights.
+Result<void> set_up_lids(const LidMethodTraits& traits, const Mesh& rest, const EyeRig& rig, EyeLids& L) {
+  Result<void> ok;
+  switch (traits.model) {
+    case LidModel::none: break;
+    case LidModel::globe_arcs: ok = setup_palpebra(rest, rig, L); break;
+    case LidModel::linear_muscles: ok = setup_waters_linear(rest, rig, L); break;
+    case LidModel::eye_muscles: ok = setup_eye_muscle(rest, rig, L); break;
+  }
+  if (traits.closure == LidClosure::geodesic) closure_weights_geodesic(L);
+  else if (ok) ok = closure_weights_sphincter(rest, rig, L);
+  return ok;
+}
 }  // namespace
 
 Result<EngineData> EngineData::build(const Head& head, LidMethod method) {
-  if (const std::string e = validate_mesh(head.mesh); !e.empty()) return Error{"head mesh: " + e};
+  if (const Result<void> ok = validate_mesh(head.mesh); !ok) return Error{"head mesh: " + ok.error().message};
   auto regions = build_lid_regions(head);
   if (!regions) return regions.error();
   EngineData d;
@@ -109,22 +115,7 @@ Result<EngineData> EngineData::build(const Head& head, LidMethod method) {
       L.upper_slot[i] = {slot_of(R.on_upper[i].a, true), slot_of(R.on_upper[i].b, true), R.on_upper[i].t};
       L.lower_slot[i] = {slot_of(R.on_lower[i].a, false), slot_of(R.on_lower[i].b, false), R.on_lower[i].t};
     }
-    Result<void> ok;
-    switch (method) {
-      case LidMethod::eyeball_only: closure_weights_geodesic(L); break;
-      case LidMethod::palpebra:
-        ok = setup_palpebra(rest, rig, L);
-        closure_weights_geodesic(L);
-        break;
-      case LidMethod::waters_linear:
-        ok = setup_waters_linear(rest, rig, L);
-        if (ok) ok = closure_weights_sphincter(rest, rig, L);
-        break;
-      case LidMethod::eye_muscle:
-        ok = setup_eye_muscle(rest, rig, L);
-        if (ok) ok = closure_weights_sphincter(rest, rig, L);
-        break;
-    }
+    const Result<void> ok = set_up_lids(lid_method_traits(method), rest, rig, L);
     if (!ok) return Error{std::string(side_name(Side(e))) + " eye: " + ok.error().message};
     L.contact_weight.resize(R.vertices.size());
     for (size_t i = 0; i < R.vertices.size(); ++i) {
@@ -165,7 +156,7 @@ Result<EngineData> EngineData::build(const Head& head, LidMethod method) {
 
 void EngineData::pose_eye(const Head& head, int e, const EyeDrive& drive, Mesh& out) const {
   const EyeLids& L = eyes[e];
-  const double contact = method == LidMethod::palpebra ? 1.0 : drive.blink;
+  const double contact = lid_method_traits(method).contact_strength(drive.blink);
   if (drive.skin) {
     // With an expression the skin field goes in between the blink closure and
     // the globe contact (as in pose_eye_reference), so the fused pass runs
@@ -184,16 +175,16 @@ void EngineData::pose_eye(const Head& head, int e, const EyeDrive& drive, Mesh& 
 void EngineData::pose_eye_reference(const Head& head, int e, const EyeDrive& drive, Mesh& out) const {
   const EyeLids& L = eyes[e];
   const Mesh& rest = head.mesh;
-  switch (method) {
-    case LidMethod::eyeball_only: deform_static(L, rest, out); break;
-    case LidMethod::palpebra: deform_palpebra(L, drive, rest, out); break;
-    case LidMethod::waters_linear:
-    case LidMethod::eye_muscle: deform_muscles(L, drive, rest, out); break;
+  switch (lid_method_traits(method).model) {
+    case LidModel::none: deform_static(L, rest, out); break;
+    case LidModel::globe_arcs: deform_palpebra(L, drive, rest, out); break;
+    case LidModel::linear_muscles:
+    case LidModel::eye_muscles: deform_muscles(L, drive, rest, out); break;
   }
   if (drive.blink > 0) apply_blink_closure(L, drive.blink, out);
   if (drive.skin) apply_expression_skin(expression.eyes[size_t(e)], *drive.skin, rest, out);
   else reset_expression_skin(expression.eyes[size_t(e)], rest, out);
-  const double contact = method == LidMethod::palpebra ? 1.0 : drive.blink;
+  const double contact = lid_method_traits(method).contact_strength(drive.blink);
   if (contact > 0) keep_lid_on_globe(L, drive.gaze, contact, out);
   move_attached_reference(L, rest, out);
 }
@@ -223,11 +214,10 @@ void move_attached_reference(const EyeLids& L, const Mesh& rest, Mesh& out) {
 
 }  // namespace detail
 
-Result<EyelidEngine> EyelidEngine::create(const Head& head, LidMethod method, const Calibration& calibration) {
-  auto built = detail::EngineData::build(head, method);
-  if (!built) return built.error();
-  auto data = std::make_shared<detail::EngineData>(std::move(built.value()));
-  if (method != LidMethod::eyeball_only) {
+Result<EyelidEngine> EyelidEngine::finish(const Head& head, LidMethod method, detail::EngineData built,
+                                          const Calibration& calibration) {
+  auto data = std::make_shared<detail::EngineData>(std::move(built));
+  if (lid_method_traits(method).moves_lids()) {
     const MethodCalibration* mc = calibration.find(method);
     if (!mc)
       return Error{"calibration (targets '" + calibration.targets_name + "') has no tables for method '" +
@@ -235,8 +225,8 @@ Result<EyelidEngine> EyelidEngine::create(const Head& head, LidMethod method, co
     for (Side s : {Side::left, Side::right}) {
       const EyeCalibration& ec = mc->eyes[static_cast<int>(s)];
       for (const ContractionTable* t : {&ec.upper, &ec.lower}) {
-        const std::string err = validate_contraction_table(*t);
-        if (!err.empty()) return Error{std::string("calibration, ") + side_name(s) + " eye: " + err};
+        const Result<void> ok = validate_contraction_table(*t);
+        if (!ok) return Error{std::string("calibration, ") + side_name(s) + " eye: " + ok.error().message};
         if (t->pitch_deg.empty())
           return Error{std::string("calibration, ") + side_name(s) + " eye: empty contraction table for method '" +
                        lid_method_name(method) + "'"};
@@ -278,44 +268,54 @@ Result<EyelidEngine> EyelidEngine::create(const Head& head, LidMethod method, co
   return e;
 }
 
+Result<EyelidEngine> EyelidEngine::create(const Head& head, LidMethod method, const Calibration& calibration) {
+  auto built = detail::EngineData::build(head, method);
+  if (!built) return built.error();
+  return finish(head, method, std::move(built.value()), calibration);
+}
+
 Result<EyelidEngine> EyelidEngine::create(const Head& head, LidMethod method) {
-  auto calibration = calibrate(head, method, thesis_targets());
-  if (!calibration) return calibration.error();
-  return create(head, method, *calibration);
+  // Built once: the tables are solved on the engine's own data (as calibrate()
+  // would on a build of its own).
+  const CalibrationTargets targets = thesis_targets();
+  if (auto checked = targets_from_rows(targets.name, targets.rows); !checked) return checked.error();
+  const bool moves = lid_method_traits(method).moves_lids();
+  auto built = detail::EngineData::build(head, method);
+  if (!built)
+    return moves ? Error{std::string("calibrate ") + lid_method_name(method) + ": " + built.error().message}
+                 : built.error();
+  Result<MethodCalibration> tables = detail::calibrate_method(head, *built, targets);
+  if (!tables) return tables.error();
+  Calibration calibration;
+  calibration.targets_name = targets.name;
+  calibration.targets = targets.rows;
+  calibration.methods.push_back(std::move(*tables));
+  return finish(head, method, std::move(built.value()), calibration);
 }
 
 const std::array<EyeCalibration, 2>& EyelidEngine::tables() const { return data_->tables; }
 
 std::array<double, 2> EyelidEngine::contractions(Side eye, double pitch_deg) const {
   const EyeCalibration& t = data_->tables[static_cast<int>(eye)];
-  if (method_ == LidMethod::eyeball_only) return {0, 0};
+  if (!lid_method_traits(method_).moves_lids()) return {0, 0};
   return {contraction_at(t.upper, pitch_deg), contraction_at(t.lower, pitch_deg)};  // thesis eq. 3.10
 }
 
 namespace {
-// One eye's drive for a state: its angles, line of sight, the contractions its
-// lids' tables give (thesis eq. 3.10) and its blink.
-detail::EyeDrive eye_drive(const Head& head, const std::array<EyeCalibration, 2>& tables, const LidState& state,
-                           int e) {
-  detail::EyeDrive drive;
-  drive.angles = state.gaze.eye[e];
-  drive.gaze = eye_gaze_direction(head.rig.eyes[e].eyeball, drive.angles);
+// One eye's drive for a state, the eye turned by `turn`: the contractions its
+// lids' tables give (thesis eq. 3.10), its blink, and the expression's lid
+// contractions, closure and skin field (docs/expressions.md; no expression:
+// exactly the gaze-only drive). `skin` (the state's skin-muscle intensities)
+// must outlive the drive.
+detail::EyeDrive state_drive(const detail::EngineData& d, const Head& head,
+                             const std::array<EyeCalibration, 2>& tables, const LidState& state,
+                             const detail::SkinIntensities& skin, const EyeTurn& turn, int e) {
   // Each lid's table is read at the angle that lid follows (its lid saccade
   // may lag the eye), thesis eq. 3.10.
   const EyeCalibration& t = tables[size_t(e)];
-  drive.k_upper = contraction_at(t.upper, state.lid_pitch(Side(e), 0));
-  drive.k_lower = contraction_at(t.lower, state.lid_pitch(Side(e), 1));
-  drive.blink = std::clamp(state.blink[e], 0.0, 1.0);
-  return drive;
-}
-
-// The same with the expression's lid contractions, closure and skin field
-// (docs/expressions.md); no expression: exactly the gaze-only drive.
-// `skin` (the state's skin-muscle intensities) must outlive the drive.
-detail::EyeDrive expression_drive(const detail::EngineData& d, const Head& head,
-                                  const std::array<EyeCalibration, 2>& tables, const LidState& state,
-                                  const detail::SkinIntensities& skin, int e) {
-  detail::EyeDrive drive = eye_drive(head, tables, state, e);
+  detail::EyeDrive drive = detail::eye_drive(head.rig.eyes[e].eyeball, state.gaze.eye[e], turn,
+                                             contraction_at(t.upper, state.lid_pitch(Side(e), 0)),
+                                             contraction_at(t.lower, state.lid_pitch(Side(e), 1)), state.blink[e]);
   if (!state.expression.is_zero()) detail::drive_expression(d.expression, e, state.expression, skin, drive);
   return drive;
 }
@@ -328,22 +328,31 @@ void update_posed_normals(const detail::EngineData& d, const Head& head, const L
   if (d.update_normals && out.normals.size() == out.positions.size())
     update_normals(out, with_skin ? d.expression.normals : d.normals);
 }
+
+// Each eye's turn for the frame, computed once (the globe's pose and the
+// lids' contact stage both read it).
+std::array<EyeTurn, 2> eye_turns(const std::array<Eyeball, 2>& eyeballs, const Gaze& gaze) {
+  return {eye_turn(eyeballs[0], gaze.eye[0]), eye_turn(eyeballs[1], gaze.eye[1])};
+}
 }  // namespace
 
 void EyelidEngine::pose(const LidState& state, Mesh& out) const {
   const Head& head = *head_;
-  pose_eyeballs(head.mesh, data_->eyeballs, state.gaze, out);
+  const std::array<EyeTurn, 2> turns = eye_turns(data_->eyeballs, state.gaze);
+  pose_eyeballs(head.mesh, data_->eyeballs, turns, out);
   const detail::SkinIntensities skin = ExpressionField::intensities(state.expression);
-  for (int e = 0; e < 2; ++e) data_->pose_eye(head, e, expression_drive(*data_, head, tables(), state, skin, e), out);
+  for (int e = 0; e < 2; ++e)
+    data_->pose_eye(head, e, state_drive(*data_, head, tables(), state, skin, turns[size_t(e)], e), out);
   update_posed_normals(*data_, head, state, out);
 }
 
 void EyelidEngine::pose_reference(const LidState& state, Mesh& out) const {
   const Head& head = *head_;
-  pose_eyeballs(head.mesh, data_->eyeballs, state.gaze, out);
+  const std::array<EyeTurn, 2> turns = eye_turns(data_->eyeballs, state.gaze);
+  pose_eyeballs(head.mesh, data_->eyeballs, turns, out);
   const detail::SkinIntensities skin = ExpressionField::intensities(state.expression);
   for (int e = 0; e < 2; ++e)
-    data_->pose_eye_reference(head, e, expression_drive(*data_, head, tables(), state, skin, e), out);
+    data_->pose_eye_reference(head, e, state_drive(*data_, head, tables(), state, skin, turns[size_t(e)], e), out);
   update_posed_normals(*data_, head, state, out);
 }
 

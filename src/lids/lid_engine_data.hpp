@@ -16,7 +16,9 @@
 
 #include "expression_stage.hpp"
 #include "palpebra/lids/calibration.hpp"
+#include "palpebra/eyes/eye_pose.hpp"
 #include "palpebra/lids/eyelid_engine.hpp"
+#include "palpebra/lids/lid_method_traits.hpp"
 #include "palpebra/lids/lid_regions.hpp"
 #include "palpebra/muscles/eye_muscle.hpp"
 #include "palpebra/muscles/linear_muscle.hpp"
@@ -24,14 +26,35 @@
 
 namespace palpebra::detail {
 
-// The inputs of one eye's lid pose.
+// The inputs of one eye's lid pose. Made by eye_drive only.
 struct EyeDrive {
   EyeAngles angles;               // the eye's rotation
   Vec3 gaze = Vec3::UnitZ();      // its line of sight (head frame)
+  EyeballSurface surface;         // the globe turned to it (the contact stage's)
   double k_upper = 0, k_lower = 0;  // contractions (method's unit)
   double blink = 0;               // [0, 1]
   const SkinIntensities* skin = nullptr;  // skin action units (expression_stage.hpp); null: no expression
 };
+
+// The drive of one eye turned by `turn` (eye_turn of `angles`, computed once
+// per frame), its lids' contractions and its blink (clamped to [0, 1]).
+inline EyeDrive eye_drive(const Eyeball& eye, const EyeAngles& angles, const EyeTurn& turn, double k_upper,
+                          double k_lower, double blink) {
+  EyeDrive d;
+  d.angles = angles;
+  d.gaze = turn.gaze;
+  d.surface = eyeball_surface(eye, turn.gaze, turn.rotation);
+  d.k_upper = k_upper;
+  d.k_lower = k_lower;
+  d.blink = std::clamp(blink, 0.0, 1.0);
+  return d;
+}
+// The same for an eye held at `angles` (the calibration's and the expression
+// solve's poses), its turn computed here.
+inline EyeDrive eye_drive(const Eyeball& eye, const EyeAngles& angles, double k_upper, double k_lower,
+                          double blink = 0) {
+  return eye_drive(eye, angles, eye_turn(eye, angles), k_upper, k_lower, blink);
+}
 
 // Fraction of the closing gap the lower lid travels, and its nasal shift at full
 // closure (Doane 1980: the upper lid does nearly all of it; the lower lid moves
@@ -106,7 +129,6 @@ struct EyeLids {
   LinearMuscle upper_linear, lower_linear;
   EyeMuscle upper_eye_muscle, lower_eye_muscle;
   SphincterMuscle orbicularis;
-  float contraction_min = -1e9f, contraction_max = 1e9f;
   LidKernelData kernel;
 };
 
@@ -149,10 +171,13 @@ struct EngineData {
   // The same through the per-stage scalar functions (the reference the fused
   // pass is tested against).
   void pose_eye_reference(const Head& head, int eye, const EyeDrive& drive, Mesh& out) const;
-  // The contraction range and unit of this method's muscles.
-  static void contraction_range(LidMethod method, double& k_min, double& k_max, std::string& unit);
   static void attach(EyelidEngine& engine, std::shared_ptr<const EngineData> data) { engine.data_ = std::move(data); }
 };
+
+// Solves the contraction tables of data.method against checked `targets`
+// (calibration.cpp) on engine data already built (no tables needed).
+Result<MethodCalibration> calibrate_method(const Head& head, const EngineData& data,
+                                           const CalibrationTargets& targets);
 
 // Per-method setup (fills the gaze-stage and closure weights) and deformation
 // (writes every region vertex of `lids` into out from the rest mesh).

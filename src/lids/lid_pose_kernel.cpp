@@ -47,10 +47,11 @@ struct GazeDrive {
 };
 
 GazeDrive gaze_drive(LidMethod method, const EyeDrive& d) {
-  if (method == LidMethod::palpebra)
+  const LidModel model = lid_method_traits(method).model;
+  if (model == LidModel::globe_arcs)
     return {float(deg_to_rad(kHorizontalFollow * d.angles.yaw_deg)), float(deg_to_rad(d.k_upper)),
             float(deg_to_rad(d.k_lower))};
-  if (method == LidMethod::eyeball_only) return {};
+  if (model == LidModel::none) return {};
   return {0, float(d.k_upper), float(d.k_lower)};
 }
 
@@ -60,7 +61,8 @@ GazeDrive gaze_drive(LidMethod method, const EyeDrive& d) {
                 float* __restrict y, float* __restrict z) {
   const float *lx = K.lx.data() + b, *ly = K.ly.data() + b, *lz = K.lz.data() + b;
   const size_t n = e - b;
-  if (method == LidMethod::palpebra) {
+  const LidModel model = lid_method_traits(method).model;
+  if (model == LidModel::globe_arcs) {
     const float *share = K.share.data() + b, *lift = K.lift.data() + b, *turn = K.turn.data() + b;
     for (size_t i = 0; i < n; ++i) {
       // Lift: rotation about −x (front moves up for positive angles).
@@ -76,7 +78,7 @@ GazeDrive gaze_drive(LidMethod method, const EyeDrive& d) {
       y[i] = yy;
       z[i] = -lx[i] * sb + zz * cb;
     }
-  } else if (method == LidMethod::eyeball_only) {
+  } else if (model == LidModel::none) {
     for (size_t i = 0; i < n; ++i) x[i] = lx[i], y[i] = ly[i], z[i] = lz[i];
   } else {
     // rest + k_upper · unit_upper + k_lower · unit_lower (thesis eqs. 3.1, 3.5)
@@ -159,9 +161,9 @@ void margins_after_gaze(const LidKernelData& K, LidMethod method, const GazeDriv
 [[gnu::always_inline]] inline void to_head_frame(const EyeFrame& F, size_t n, float* __restrict x, float* __restrict y, float* __restrict z) {
   for (size_t i = 0; i < n; ++i) {
     const float lx = x[i], ly = y[i], lz = z[i];
-    x[i] = F.centre.x() + lx * F.x.x() + ly * F.y.x() + lz * F.z.x();
-    y[i] = F.centre.y() + lx * F.x.y() + ly * F.y.y() + lz * F.z.y();
-    z[i] = F.centre.z() + lx * F.x.z() + ly * F.y.z() + lz * F.z.z();
+    x[i] = F.origin.x() + lx * F.x.x() + ly * F.y.x() + lz * F.z.x();
+    y[i] = F.origin.y() + lx * F.x.y() + ly * F.y.y() + lz * F.z.y();
+    z[i] = F.origin.z() + lx * F.x.z() + ly * F.y.z() + lz * F.z.z();
   }
 }
 
@@ -259,10 +261,10 @@ void build_lid_kernel(const Mesh& rest, LidMethod method, EyeLids& L) {
   K.ly = per([&](size_t i) { return L.rest_local[i].y(); });
   K.lz = per([&](size_t i) { return L.rest_local[i].z(); });
   K.share = per([&](size_t i) { return R.upper_share[i]; });
-  if (method == LidMethod::palpebra) {
+  if (lid_method_traits(method).model == LidModel::globe_arcs) {
     K.lift = per([&](size_t i) { return L.lift_weight[i]; });
     K.turn = per([&](size_t i) { return L.turn_weight[i]; });
-  } else if (method != LidMethod::eyeball_only) {
+  } else if (lid_method_traits(method).muscle_field()) {
     auto local = [&](const std::vector<Vec3>& u, const Vec3& axis) {
       // A displacement: the frame's axes only, no centre.
       return per([&](size_t i) { return u[i].dot(axis); });
@@ -303,7 +305,7 @@ void pose_lid_kernel(const EyeLids& L, LidMethod method, const EyeDrive& drive, 
   const float blink = float(drive.blink);
   Margins m;
   if (blink > 0) margins_after_gaze(K, method, g, m);
-  const EyeballSurface surface = eyeball_surface(L.eyeball, drive.gaze);  // per-eye constants, once per frame
+  const EyeballSurface& surface = drive.surface;  // per-eye constants, once per frame (eye_drive)
   Vec3* __restrict pos = out.positions.data();
   alignas(64) float x[kChunk], y[kChunk], z[kChunk];
   for (size_t b = 0; b < n; b += kChunk) {
@@ -328,7 +330,7 @@ PALPEBRA_KERNEL_CLONES
 void contact_lid_kernel(const EyeLids& L, const EyeDrive& drive, double contact, Mesh& out) {
   const LidKernelData& K = L.kernel;
   if (!(contact > 0)) return;
-  const EyeballSurface surface = eyeball_surface(L.eyeball, drive.gaze);
+  const EyeballSurface& surface = drive.surface;
   Vec3* __restrict pos = out.positions.data();
   alignas(64) float x[kChunk], y[kChunk], z[kChunk];
   for (size_t b = 0; b < K.contact_end; b += kChunk) {

@@ -17,7 +17,7 @@ namespace palpebra {
 
 EyeFrame eye_frame_of(const Eyeball& eye) {
   EyeFrame f;
-  f.centre = eye.centre;
+  f.origin = eye.centre;
   f.z = eye.primary_direction.normalized();
   f.x = eye.up.cross(f.z).normalized();
   f.y = f.z.cross(f.x);

@@ -31,8 +31,6 @@ Result<void> setup_palpebra(const Mesh&, const EyeRig&, EyeLids& lids) {
     lids.lift_weight[i] = w;
     lids.turn_weight[i] = w;
   }
-  lids.contraction_min = -60;
-  lids.contraction_max = 60;
   return {};
 }
 

@@ -41,8 +41,8 @@ Result<void> setup_waters_linear(const Mesh& rest, const EyeRig& rig, EyeLids& l
     m.falloff_finish_mm = std::max(m.falloff_start_mm + 1.0, 0.5 * (m.falloff_start_mm + (other - v1).norm()));
     m.zone_deg = std::min(89.0, std::max(angle_deg(v2 - v1, med - v1), angle_deg(v2 - v1, lat - v1)));
     m.angular = AngularFalloff::thesis_scaled;
-    const std::string err = validate_linear_muscle(m);
-    if (!err.empty()) return Error{std::string("waters-linear placement: ") + err};
+    const Result<void> ok = validate_linear_muscle(m);
+    if (!ok) return Error{std::string("waters-linear placement: ") + ok.error().message};
     return {};
   };
   if (auto e = place(lids.upper_linear, F.to_world(Vec3(0, r + 6, r / 4)), up_mid, lo_mid); !e) return e;
@@ -57,8 +57,6 @@ Result<void> setup_waters_linear(const Mesh& rest, const EyeRig& rig, EyeLids& l
     lids.unit_upper[i] = share * lids.upper_linear.displacement(p, 1.0);
     lids.unit_lower[i] = -(1 - share) * lids.lower_linear.displacement(p, 1.0);
   }
-  lids.contraction_min = -40;
-  lids.contraction_max = 40;
   return {};
 }
 

@@ -29,15 +29,16 @@ Vec3 EyeMuscle::direction(const Vec3& p, double s) const {
   return float(rs) * slide + float(1.0 - rs) * slide.norm() * (to_ins / n);  // thesis eq. 3.7 (our reading)
 }
 
-std::string validate_eye_muscle(const EyeMuscle& m) {
+Result<void> validate_eye_muscle(const EyeMuscle& m) {
   std::ostringstream e;
   if (!m.globe_centre.allFinite() || !m.axis.allFinite() || !m.insertion.allFinite()) e << "points must be finite; ";
   else if (std::abs(m.axis.norm() - 1) > 1e-3f) e << "axis must be a unit vector; ";
   if (!(m.globe_radius_mm > 0)) e << "globe_radius_mm must be > 0; ";
   if (!(m.blend_ratio >= 0 && m.blend_ratio <= 1)) e << "blend_ratio R must be in [0, 1]; ";
   std::string s = e.str();
-  if (s.size() >= 2) s.resize(s.size() - 2);
-  return s;
+  if (s.empty()) return {};
+  s.resize(s.size() - 2);
+  return Error{s};
 }
 
 Result<double> eye_muscle_contraction_for(double distance_mm, double a_t, const Vec3& v_t) {

@@ -41,7 +41,7 @@ Vec3 LinearMuscle::displacement(const Vec3& p, double k) const {
   return (to_v1 * (w * k / n)).cast<float>();  // thesis eq. 3.1
 }
 
-std::string validate_linear_muscle(const LinearMuscle& m) {
+Result<void> validate_linear_muscle(const LinearMuscle& m) {
   std::ostringstream e;
   if (!m.attachment.allFinite() || !m.insertion.allFinite()) e << "attachment/insertion must be finite; ";
   else if ((m.insertion - m.attachment).norm() == 0) e << "attachment V1 and insertion V2 coincide; ";
@@ -50,8 +50,9 @@ std::string validate_linear_muscle(const LinearMuscle& m) {
   if (!(m.falloff_finish_mm > m.falloff_start_mm))
     e << "falloff_finish_mm (Rf) must exceed Rs, got " << m.falloff_finish_mm << "; ";
   std::string s = e.str();
-  if (s.size() >= 2) s.resize(s.size() - 2);
-  return s;
+  if (s.empty()) return {};
+  s.resize(s.size() - 2);
+  return Error{s};
 }
 
 Result<double> linear_muscle_contraction_for(const LinearMuscle& m, const Vec3& target, double distance_mm) {

@@ -30,7 +30,7 @@ Vec3 SphincterMuscle::displacement(const Vec3& p, double k) const {
   return (-k * weight(p) * in_plane).cast<float>();
 }
 
-std::string validate_sphincter_muscle(const SphincterMuscle& m) {
+Result<void> validate_sphincter_muscle(const SphincterMuscle& m) {
   std::ostringstream e;
   if (!m.centre.allFinite() || !m.axis_x.allFinite() || !m.axis_y.allFinite()) e << "centre and axes must be finite; ";
   else if (std::abs(m.axis_x.norm() - 1) > 1e-3f || std::abs(m.axis_y.norm() - 1) > 1e-3f ||
@@ -40,8 +40,9 @@ std::string validate_sphincter_muscle(const SphincterMuscle& m) {
   if (!(m.depth_start_mm >= 0 && m.depth_finish_mm > m.depth_start_mm))
     e << "need 0 <= depth_start_mm < depth_finish_mm; ";
   std::string s = e.str();
-  if (s.size() >= 2) s.resize(s.size() - 2);
-  return s;
+  if (s.empty()) return {};
+  s.resize(s.size() - 2);
+  return Error{s};
 }
 
 }  // namespace palpebra

@@ -339,7 +339,7 @@ std::string Renderer::gl_description() const {
 }
 
 Result<void> Renderer::set_mesh(const Mesh& input, const HeadRig& rig) {
-  if (std::string bad = validate_mesh(input); !bad.empty()) return Error{"renderer: invalid mesh: " + bad};
+  if (const Result<void> ok = validate_mesh(input); !ok) return Error{"renderer: invalid mesh: " + ok.error().message};
   if (input.triangles.empty()) return Error{"renderer: the mesh has no triangles"};
   const Mesh* mesh = &input;
   Mesh with_normals;

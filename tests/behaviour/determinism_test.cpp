@@ -13,7 +13,7 @@ namespace {
 bool identical(const FrameState& a, const FrameState& b) {
   return std::memcmp(&a.t_s, &b.t_s, sizeof(double)) == 0 && std::memcmp(&a.gaze, &b.gaze, sizeof(Gaze)) == 0 &&
          std::memcmp(a.blink.data(), b.blink.data(), sizeof(a.blink)) == 0 &&
-         std::memcmp(a.lid_pitch_deg.data(), b.lid_pitch_deg.data(), sizeof(a.lid_pitch_deg)) == 0 &&
+         std::memcmp(a.lid_pitch_deg.value().data(), b.lid_pitch_deg.value().data(), sizeof(a.lid_pitch_deg.value())) == 0 &&
          a.events == b.events && a.mutual_gaze == b.mutual_gaze;
 }
 BehaviourSpec everything_on(uint64_t seed) {

@@ -93,7 +93,7 @@ TEST(FixationalMotion, EveryFrameStaysWithinRange) {
       EXPECT_GE(f.gaze.eye[i].pitch_deg, -s.limits.down_deg);
       EXPECT_GE(f.blink[i], 0.0);
       EXPECT_LE(f.blink[i], 1.0);
-      ASSERT_TRUE(std::isfinite(f.lid_pitch_deg[i][0]) && std::isfinite(f.lid_pitch_deg[i][1]));
+      ASSERT_TRUE(std::isfinite(f.lid_pitch_deg.value()[i][0]) && std::isfinite(f.lid_pitch_deg.value()[i][1]));
     }
   }
 }

@@ -20,8 +20,8 @@ TEST(ImportedGaze, AddsLidSaccadesAndBlinks) {
     const double pitch = t < 1.0 ? 0.0 : t < 1.05 ? -15.0 * (t - 1.0) / 0.05 : -15.0;
     const FrameState f = a.step(t, Gaze::both(0, pitch));
     blinks += (f.events & kEventBlink) != 0;
-    if (t < 2.0) max_lag = std::max(max_lag, std::abs(f.lid_pitch_deg[0][0] - pitch));
-    if (t > 1.5 && t < 2.0) final_gap = std::abs(f.lid_pitch_deg[0][0] - pitch);
+    if (t < 2.0) max_lag = std::max(max_lag, std::abs(f.lid_pitch_deg.value()[0][0] - pitch));
+    if (t > 1.5 && t < 2.0) final_gap = std::abs(f.lid_pitch_deg.value()[0][0] - pitch);
   }
   EXPECT_GT(max_lag, 0.1);
   EXPECT_LT(max_lag, 15.0);

@@ -27,17 +27,17 @@ LidTrace vertical_saccade(double pitch0, double pitch1, double duration_s = 0.8)
   s.timeline.push_back(TargetEvent{0.1, TargetKind::fixate, far_point(0, pitch1)});
   const auto f = run(s);
   LidTrace r;
-  const double e0 = f[0].gaze.eye[0].pitch_deg, l0 = f[0].lid_pitch_deg[0][kUpperLid];
+  const double e0 = f[0].gaze.eye[0].pitch_deg, l0 = f[0].lid_pitch_deg.value()[0][kUpperLid];
   for (size_t i = 1; i < f.size(); ++i) {
-    const double e = f[i].gaze.eye[0].pitch_deg, l = f[i].lid_pitch_deg[0][kUpperLid];
+    const double e = f[i].gaze.eye[0].pitch_deg, l = f[i].lid_pitch_deg.value()[0][kUpperLid];
     if (r.eye_onset_ms < 0 && std::abs(e - e0) > 0.05) r.eye_onset_ms = f[i].t_s * 1000;
     if (r.lid_onset_ms < 0 && std::abs(l - l0) > 0.05) r.lid_onset_ms = f[i].t_s * 1000;
     r.eye_peak = std::max(r.eye_peak, std::abs(e - f[i - 1].gaze.eye[0].pitch_deg) * 1000);
-    r.lid_peak = std::max(r.lid_peak, std::abs(l - f[i - 1].lid_pitch_deg[0][kUpperLid]) * 1000);
+    r.lid_peak = std::max(r.lid_peak, std::abs(l - f[i - 1].lid_pitch_deg.value()[0][kUpperLid]) * 1000);
     r.max_lag = std::max(r.max_lag, std::abs(l - e));
-    EXPECT_EQ(l, f[i].lid_pitch_deg[0][kLowerLid]);
+    EXPECT_EQ(l, f[i].lid_pitch_deg.value()[0][kLowerLid]);
   }
-  r.final_gap = std::abs(f.back().lid_pitch_deg[0][kUpperLid] - f.back().gaze.eye[0].pitch_deg);
+  r.final_gap = std::abs(f.back().lid_pitch_deg.value()[0][kUpperLid] - f.back().gaze.eye[0].pitch_deg);
   return r;
 }
 }  // namespace
@@ -90,7 +90,7 @@ TEST(LidSaccades, SwitchedOffTheLidFollowsTheEye) {
   s.switches.lid_saccades = false;
   s.timeline.push_back(TargetEvent{0.0, TargetKind::fixate, far_point(0, 0)});
   s.timeline.push_back(TargetEvent{0.1, TargetKind::fixate, far_point(0, 20)});
-  for (const FrameState& f : run(s)) EXPECT_EQ(f.lid_pitch_deg[1][kUpperLid], f.gaze.eye[1].pitch_deg);
+  for (const FrameState& f : run(s)) EXPECT_EQ(f.lid_pitch_deg.value()[1][kUpperLid], f.gaze.eye[1].pitch_deg);
 }
 
 // LidDynamics alone, at 60 fps, on an imported gaze trace: a step down of 10 deg

@@ -69,7 +69,7 @@ onset_s = 0
   EXPECT_DOUBLE_EQ(at(2.5).at(ActionUnit::au7, Side::right), 0.6);
   EXPECT_EQ(at(3.0).at(ActionUnit::au1, Side::left), 0.0);  // surprise gone after 1 + 0.2 + 1 + 0.4 s
   // The frame's expression reaches the eyelid engine's state.
-  EXPECT_DOUBLE_EQ(to_lid_state((*frames)[75]).expression.at(ActionUnit::au1, Side::left), 0.8);
+  EXPECT_DOUBLE_EQ((*frames)[75].expression.at(ActionUnit::au1, Side::left), 0.8);
 
   // The same spec without the expressions: the same gaze and blinks, bit for bit.
   BehaviourSpec plain = *spec;

@@ -99,10 +99,10 @@ TEST(Normals, BlockedRefreshOverManyBlocksAndHighValenceFallbackMatchFullRecompu
 
 TEST(MeshValidation, ReportsOutOfRangeIndicesAndNonFiniteCoordinates) {
   Mesh m = grid(2);
-  EXPECT_EQ(validate_mesh(m), "");
+  EXPECT_EQ(error_message(validate_mesh(m)), "");
   m.triangles.push_back({0, 1, 99});
-  EXPECT_NE(validate_mesh(m).find("vertex 99"), std::string::npos);
+  EXPECT_NE(error_message(validate_mesh(m)).find("vertex 99"), std::string::npos);
   m.triangles.pop_back();
   m.positions[3].x() = std::nanf("");
-  EXPECT_NE(validate_mesh(m).find("vertex 3"), std::string::npos);
+  EXPECT_NE(error_message(validate_mesh(m)).find("vertex 3"), std::string::npos);
 }

@@ -98,7 +98,7 @@ TEST(BuiltinHead, InterpupillaryDistanceIs63mmAboutTheOrigin) {
 
 TEST(BuiltinHead, MeshIsValidWithPartsUvsAndNormals) {
   const Mesh& m = head().mesh;
-  EXPECT_EQ(validate_mesh(m), "");
+  EXPECT_EQ(error_message(validate_mesh(m)), "");
   ASSERT_EQ(m.uvs.size(), m.positions.size());
   ASSERT_EQ(m.normals.size(), m.positions.size());
   for (const Vec3& n : m.normals) ASSERT_NEAR(n.norm(), 1.f, 1e-3f);

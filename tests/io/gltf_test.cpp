@@ -329,7 +329,7 @@ TEST(GltfReader, NeverCrashesOnRandomByteEditsOfAValidGlb) {
       else s[at] = static_cast<char>(rng() % 256);
     }
     auto m = io::parse_gltf(s, "fuzz.glb", ".");
-    if (m.ok()) EXPECT_EQ(validate_mesh(*m), "") << "iteration " << iter;
+    if (m.ok()) EXPECT_EQ(error_message(validate_mesh(*m)), "") << "iteration " << iter;
     else EXPECT_EQ(m.error().message.rfind("fuzz.glb: ", 0), 0u) << m.error().message;
   }
 }
@@ -362,7 +362,7 @@ TEST(GltfReader, NeverCrashesOnRandomFieldValues) {
       *at = values[rng() % values.size()];
     }
     auto m = h.parse();
-    if (m.ok()) EXPECT_EQ(validate_mesh(*m), "") << "iteration " << iter << " " << h.doc.dump();
+    if (m.ok()) EXPECT_EQ(error_message(validate_mesh(*m)), "") << "iteration " << iter << " " << h.doc.dump();
     else EXPECT_EQ(m.error().message.rfind("hand.gltf: ", 0), 0u) << m.error().message;
   }
 }

@@ -46,7 +46,7 @@ class IctHead : public ::testing::Test {
 
 TEST_F(IctHead, LoadsAllVerticesNumberedAsTheFileWithItsMaterialParts) {
   EXPECT_EQ(mesh->vertex_count(), 26719u);
-  EXPECT_EQ(validate_mesh(*mesh), "");
+  EXPECT_EQ(error_message(validate_mesh(*mesh)), "");
   for (const char* name : {"M_Face", "M_BackHead", "M_ScleraLeft", "M_IrisLeft", "M_ScleraRight", "M_IrisRight",
                            "M_EyeLashes", "M_LacrimalFluid", "M_EyeOcclusion"})
     EXPECT_GE(mesh->find_part(name), 0) << name;

@@ -11,12 +11,12 @@ namespace {
 using test::TempDir;
 
 TEST(Units, ParseAndMillimetresPerUnit) {
-  EXPECT_EQ(io::parse_units("mm"), io::Units::mm);
-  EXPECT_EQ(io::parse_units("cm"), io::Units::cm);
-  EXPECT_EQ(io::parse_units("m"), io::Units::m);
-  EXPECT_FALSE(io::parse_units("inch").has_value());
-  EXPECT_FALSE(io::parse_units("MM").has_value());
-  EXPECT_FALSE(io::parse_units("").has_value());
+  EXPECT_EQ(io::units_from_name("mm"), io::Units::mm);
+  EXPECT_EQ(io::units_from_name("cm"), io::Units::cm);
+  EXPECT_EQ(io::units_from_name("m"), io::Units::m);
+  EXPECT_FALSE(io::units_from_name("inch").has_value());
+  EXPECT_FALSE(io::units_from_name("MM").has_value());
+  EXPECT_FALSE(io::units_from_name("").has_value());
   EXPECT_EQ(io::millimetres_per(io::Units::mm), 1.0);
   EXPECT_EQ(io::millimetres_per(io::Units::cm), 10.0);
   EXPECT_EQ(io::millimetres_per(io::Units::m), 1000.0);

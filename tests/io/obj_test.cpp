@@ -187,7 +187,7 @@ TEST(ObjReader, NeverCrashesOnRandomMutationsOfAValidFile) {
       if (s.empty()) s.push_back('f');
     }
     auto m = parse(s);
-    if (m.ok()) EXPECT_EQ(validate_mesh(*m), "") << "iteration " << iter;
+    if (m.ok()) EXPECT_EQ(error_message(validate_mesh(*m)), "") << "iteration " << iter;
     else EXPECT_EQ(m.error().message.rfind("t.obj:", 0), 0u) << m.error().message;
   }
 }

@@ -43,7 +43,7 @@ TEST(Calibration, ResidualsAreStoredAndSmall) {
     ASSERT_TRUE(cal.ok()) << cal.error().message;
     const MethodCalibration* mc = cal->find(m);
     ASSERT_NE(mc, nullptr);
-    EXPECT_TRUE(validate_calibration(*cal).empty());
+    EXPECT_TRUE(error_message(validate_calibration(*cal)).empty());
     for (const EyeCalibration& e : mc->eyes)
       for (const ContractionTable* t : {&e.upper, &e.lower}) {
         ASSERT_EQ(t->pitch_deg.size(), 3u);

@@ -44,10 +44,10 @@ TEST(ContractionTable, DegenerateTables) {
 
 TEST(ContractionTable, ValidationNamesTheBadRow) {
   ContractionTable t = table();
-  EXPECT_TRUE(validate_contraction_table(t).empty());
+  EXPECT_TRUE(error_message(validate_contraction_table(t)).empty());
   t.pitch_deg[2] = -1;
-  EXPECT_NE(validate_contraction_table(t).find("row 3"), std::string::npos);
+  EXPECT_NE(error_message(validate_contraction_table(t)).find("row 3"), std::string::npos);
   t = table();
   t.contraction.pop_back();
-  EXPECT_FALSE(validate_contraction_table(t).empty());
+  EXPECT_FALSE(error_message(validate_contraction_table(t)).empty());
 }

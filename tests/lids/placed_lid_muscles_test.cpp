@@ -32,7 +32,7 @@ TEST(PlacedLidMuscles, EachMethodReportsTheMusclesItPlaced) {
       EXPECT_EQ(m.orbicularis.has_value(), waters || eye_muscle) << lid_method_name(method);
       const Vec3 up_mid = margin_middle(h.mesh, rig.upper_margin), lo_mid = margin_middle(h.mesh, rig.lower_margin);
       if (waters) {
-        EXPECT_TRUE(validate_linear_muscle(*m.upper_linear).empty());
+        EXPECT_TRUE(error_message(validate_linear_muscle(*m.upper_linear)).empty());
         // The upper lid's middle moves up when the muscle contracts, the lower one's down.
         EXPECT_GT(m.upper_linear->displacement(up_mid, 1.0).dot(rig.eyeball.up), 0.f) << side_name(side);
         EXPECT_LT(m.lower_linear->displacement(lo_mid, 1.0).dot(rig.eyeball.up), 0.f) << side_name(side);
@@ -42,7 +42,7 @@ TEST(PlacedLidMuscles, EachMethodReportsTheMusclesItPlaced) {
         EXPECT_LT((m.levator->globe_centre - rig.eyeball.centre).norm(), 1e-4f);
       }
       if (m.orbicularis) {
-        EXPECT_TRUE(validate_sphincter_muscle(*m.orbicularis).empty());
+        EXPECT_TRUE(error_message(validate_sphincter_muscle(*m.orbicularis)).empty());
         for (const auto* margin : {&rig.upper_margin, &rig.lower_margin})
           for (size_t i = 1; i + 1 < margin->size(); ++i)
             EXPECT_GT(m.orbicularis->weight(h.mesh.positions[(*margin)[i]]), 0.0)

@@ -70,10 +70,10 @@ TEST(LinearMuscle, InverseThenForwardReproducesTargetDistance_eq3_4) {
 
 TEST(LinearMuscle, ValidationRejectsBadParameters) {
   LinearMuscle m = straight_muscle();
-  EXPECT_TRUE(validate_linear_muscle(m).empty());
+  EXPECT_TRUE(error_message(validate_linear_muscle(m)).empty());
   m.falloff_finish_mm = 5;
-  EXPECT_NE(validate_linear_muscle(m).find("Rf"), std::string::npos);
+  EXPECT_NE(error_message(validate_linear_muscle(m)).find("Rf"), std::string::npos);
   m = straight_muscle();
   m.zone_deg = 120;
-  EXPECT_NE(validate_linear_muscle(m).find("zone_deg"), std::string::npos);
+  EXPECT_NE(error_message(validate_linear_muscle(m)).find("zone_deg"), std::string::npos);
 }

@@ -40,8 +40,8 @@ TEST(SphincterMuscle, ContractionPullsTowardCentreInPlane) {
   EXPECT_NEAR(d.z(), 0.0, 1e-6);  // in the muscle's plane
   EXPECT_NEAR(d.norm(), 0.5 * s.weight(p) * 5.0, 1e-5);
   EXPECT_LT(d.dot(Vec3(4, 3, 0)), 0);
-  EXPECT_TRUE(validate_sphincter_muscle(s).empty());
+  EXPECT_TRUE(error_message(validate_sphincter_muscle(s)).empty());
   SphincterMuscle bad = s;
   bad.semi_y_mm = 0;
-  EXPECT_FALSE(validate_sphincter_muscle(bad).empty());
+  EXPECT_FALSE(error_message(validate_sphincter_muscle(bad)).empty());
 }

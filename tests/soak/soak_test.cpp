@@ -112,7 +112,7 @@ void hash_frame(uint64_t& h, const FrameState& f) {
     hash_bytes(h, &f.gaze.eye[size_t(e)].yaw_deg, sizeof(double));
     hash_bytes(h, &f.gaze.eye[size_t(e)].pitch_deg, sizeof(double));
     hash_bytes(h, &f.blink[size_t(e)], sizeof(double));
-    hash_bytes(h, f.lid_pitch_deg[size_t(e)].data(), 2 * sizeof(double));
+    hash_bytes(h, f.lid_pitch_deg.value()[size_t(e)].data(), 2 * sizeof(double));
   }
   hash_bytes(h, &f.events, sizeof f.events);
   for (const auto& au : f.expression.intensity) hash_bytes(h, au.data(), au.size() * sizeof(double));
@@ -155,7 +155,7 @@ TEST(Soak, AnHourOfBehaviourLeavesNoDriftNoGrowthAndIsDeterministic) {
     hash_frame(hash, f);
     hash_frame(twin_hash, twin->step());
     // The eyelid engine's input for this frame, expression included.
-    LidState state = to_lid_state(f);
+    LidState state = f;
     if (!validate_lid_state(state)) {
       ++invalid;
       continue;
@@ -207,7 +207,7 @@ TEST(Soak, AnHourOfBehaviourLeavesNoDriftNoGrowthAndIsDeterministic) {
   // for bit, and the last frame posed into a fresh mesh matches the buffer's.
   EXPECT_EQ(hash, twin_hash);
   Mesh fresh = head.mesh;
-  engine->pose(to_lid_state(last), fresh);
+  engine->pose(last, fresh);
   EXPECT_EQ(std::memcmp(fresh.positions.data(), final_pose.positions.data(), fresh.positions.size() * sizeof(Vec3)), 0)
       << "the final frame posed into a fresh mesh differs from the reused buffer";
   std::printf("soak: %lld frames (%.0f s of behaviour), %lld blinks, %lld saccades, lid drift %.2g mm "

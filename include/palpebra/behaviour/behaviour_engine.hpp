@@ -3,16 +3,18 @@
 //
 // Quick use:
 //   auto engine = BehaviourEngine::create(spec, head.eyes());   // Result<>
-//   while (!engine->done()) { FrameState f = engine->step(); ... to_lid_state(f) ... }
+//   while (!engine->done()) { FrameState f = engine->step(); ... lids.pose(f, posed) ... }
 // or `simulate(spec, eyes)` for all frames at once.
 //
-// What a frame holds, and what the eyelid engine does with it:
+// A frame is the eyelid engine's input, a LidState (lids/lid_state.hpp), and
+// when it is and what started. What it holds, and what the eyelid engine does
+// with it:
 //   gaze            each eye's yaw/pitch (deg): saccades, pursuit, fixation,
 //                   plus fixational micro-movements and the blink dip; within
 //                   spec.limits.
 //   blink[eye]      closure in [0, 1] (both eyes blink together).
 //   lid_pitch_deg[eye][kUpperLid | kLowerLid]
-//                   the vertical eye angle (deg, + up) each lid should follow
+//                   always set: the vertical eye angle (deg, + up) each lid should follow
 //                   now: the eye's pitch without micro-movements or blink dip,
 //                   passed through LidDynamics (lid saccades: ~5 ms late,
 //                   smaller/slower upward, saturating at 450 deg/s, then
@@ -37,7 +39,7 @@
 
 #include "palpebra/behaviour/behaviour_spec.hpp"
 #include "palpebra/eyes/eyeball.hpp"
-#include "palpebra/lids/eyelid_engine.hpp"
+#include "palpebra/lids/lid_state.hpp"
 
 namespace palpebra {
 
@@ -55,18 +57,14 @@ enum BehaviourEvent : uint32_t {
 // "saccade|blink" style names for a set of events ("" for none); order fixed.
 std::string behaviour_event_names(uint32_t events);
 
-struct FrameState {
+// The LidState it carries: gaze, blink, lid_pitch_deg ([eye][kUpperLid/kLowerLid],
+// always set) and the spec's scheduled expressions at this frame
+// (docs/expressions.md). The eyelid engine poses a frame as it is.
+struct FrameState : LidState {
   double t_s = 0;
-  Gaze gaze;
-  std::array<double, 2> blink{0, 0};
-  std::array<std::array<double, 2>, 2> lid_pitch_deg{};  // [eye][kUpperLid/kLowerLid]
   uint32_t events = 0;
   bool mutual_gaze = false;  // idle model, looking at the partner (state entered at saccade start)
-  Expression expression;     // the spec's scheduled expressions at this frame (docs/expressions.md)
 };
-
-// The eyelid engine's input (gaze, blink, expression) from a frame.
-LidState to_lid_state(const FrameState& f);
 
 class BehaviourEngine {
  public:

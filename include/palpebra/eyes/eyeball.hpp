@@ -138,5 +138,8 @@ struct EyeballSurface {
   }
 };
 EyeballSurface eyeball_surface(const Eyeball& eye, const Vec3& gaze_direction);
+// The same with the eye's Listing rotation to that gaze already computed
+// (eye_turn, eye_pose.hpp), so a frame computes it once per eye.
+EyeballSurface eyeball_surface(const Eyeball& eye, const Vec3& gaze_direction, const Quat& listing);
 
 }  // namespace palpebra

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "palpebra/error.hpp"
 #include "palpebra/geometry/vec.hpp"
 
 namespace palpebra {
@@ -109,8 +110,8 @@ NormalUpdate make_normal_update(const Mesh& mesh, std::span<const uint32_t> movi
 // Recomputes the normals of update.vertices from update.triangles.
 void update_normals(Mesh& mesh, const NormalUpdate& update);
 
-// Checks indices in range, finite positions, consistent array sizes. Returns an
-// empty string when valid, else what is wrong.
-std::string validate_mesh(const Mesh& mesh);
+// Checks indices in range, finite positions, consistent array sizes; the error
+// says what is wrong.
+Result<void> validate_mesh(const Mesh& mesh);
 
 }  // namespace palpebra

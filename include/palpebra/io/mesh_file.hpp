@@ -19,7 +19,7 @@
 namespace palpebra::io {
 
 enum class Units { mm, cm, m };
-std::optional<Units> parse_units(std::string_view s);  // "mm" | "cm" | "m"
+std::optional<Units> units_from_name(std::string_view s);  // "mm" | "cm" | "m"
 double millimetres_per(Units u);
 
 struct MeshLoadOptions {

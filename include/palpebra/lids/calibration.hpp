@@ -81,7 +81,7 @@ Result<Calibration> calibrate(const Head& head, const std::vector<LidMethod>& me
                               const CalibrationTargets& targets);
 
 // Checks a calibration read from a file: every table valid (validate_contraction_table),
-// no method twice. Empty when valid, else what is wrong ("methods[1] (eye-muscle).left.upper: ...").
-std::string validate_calibration(const Calibration& c);
+// no method twice; the error says what is wrong ("methods[1] (eye-muscle).left.upper: ...").
+Result<void> validate_calibration(const Calibration& c);
 
 }  // namespace palpebra

@@ -31,8 +31,8 @@ struct ContractionTable {
   std::string unit;                 // "mm" (muscle contraction) or "deg" (margin rotation)
 };
 
-// Checks sizes, finiteness and strict increase of pitch_deg. Empty when valid.
-std::string validate_contraction_table(const ContractionTable& t);
+// Checks sizes, finiteness and strict increase of pitch_deg; the error says what is wrong.
+Result<void> validate_contraction_table(const ContractionTable& t);
 
 // k for eye pitch θ (degrees): thesis eq. 3.10 inside the table, end-segment
 // slopes outside, clamped to [k_min, k_max]. An empty table gives 0, a one-row

@@ -90,6 +90,9 @@ class EyelidEngine {
  private:
   friend struct detail::EngineData;
   EyelidEngine() = default;
+  // The engine from data built for `method` and the calibration's tables for it.
+  static Result<EyelidEngine> finish(const Head& head, LidMethod method, detail::EngineData built,
+                                     const Calibration& calibration);
   const Head* head_ = nullptr;
   LidMethod method_ = LidMethod::palpebra;
   std::vector<uint32_t> touched_;

@@ -24,19 +24,13 @@
 #include <vector>
 
 #include "palpebra/error.hpp"
+#include "palpebra/geometry/frame.hpp"
 #include "palpebra/head/head_rig.hpp"
 
 namespace palpebra {
 
-struct EyeFrame {
-  Vec3 centre = Vec3::Zero();
-  Vec3 x = Vec3::UnitX(), y = Vec3::UnitY(), z = Vec3::UnitZ();
-  Vec3 to_local(const Vec3& p) const {
-    const Vec3 q = p - centre;
-    return {q.dot(x), q.dot(y), q.dot(z)};
-  }
-  Vec3 to_world(const Vec3& l) const { return centre + l.x() * x + l.y() * y + l.z() * z; }
-};
+// An eye's frame: origin at the eye's centre (geometry/frame.hpp).
+using EyeFrame = Frame;
 EyeFrame eye_frame_of(const Eyeball& eye);
 
 // Where a canthal coordinate u falls on a margin: between margin vertices a and b.

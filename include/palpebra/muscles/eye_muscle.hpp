@@ -51,8 +51,8 @@ struct EyeMuscle {
   static Vec3 displacement(double k, double a, const Vec3& v) { return (float(k * a) * v); }
 };
 
-// Checks the parameters. Empty when valid, else what is wrong.
-std::string validate_eye_muscle(const EyeMuscle& m);
+// Checks the parameters; the error says what is wrong.
+Result<void> validate_eye_muscle(const EyeMuscle& m);
 
 // Contraction k_t = |d_t| / (|v_t| · a_t) (thesis eq. 3.8) that moves a target
 // vertex with weight a_t and direction v_t by `distance_mm` (signed: negative

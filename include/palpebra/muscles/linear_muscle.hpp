@@ -46,8 +46,8 @@ struct LinearMuscle {
 };
 
 // Checks the muscle's parameters (finite, Ω in (0, 90], 0 < Rs < Rf, V1 ≠ V2).
-// Empty when valid, else what is wrong.
-std::string validate_linear_muscle(const LinearMuscle& m);
+// The error says what is wrong.
+Result<void> validate_linear_muscle(const LinearMuscle& m);
 
 // Contraction that moves `target` by `distance_mm` toward V1 (thesis eq. 3.4:
 // k = d / (a·r)); negative distances move it away. Errors when the target lies

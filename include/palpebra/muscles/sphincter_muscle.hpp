@@ -16,6 +16,7 @@
 
 #include <string>
 
+#include "palpebra/error.hpp"
 #include "palpebra/geometry/vec.hpp"
 
 namespace palpebra {
@@ -37,7 +38,7 @@ struct SphincterMuscle {
 };
 
 // Checks the parameters (finite, unit orthogonal axes, positive semi-axes,
-// depth_start < depth_finish). Empty when valid, else what is wrong.
-std::string validate_sphincter_muscle(const SphincterMuscle& m);
+// depth_start < depth_finish); the error says what is wrong.
+Result<void> validate_sphincter_muscle(const SphincterMuscle& m);
 
 }  // namespace palpebra
