@@ -1,7 +1,8 @@
-// palpebra/lids/lid_method.hpp: the selectable ways of moving the lids.
+// palpebra/lids/lid_method.hpp: the selectable ways of moving the lids. What
+// each one is (name, contraction unit and range, lid model, closure, contact)
+// is in one table, lid_method_traits.hpp.
 #pragma once
 
-#include <optional>
 #include <string>
 #include <string_view>
 
@@ -17,8 +18,7 @@ enum class LidMethod {
 };
 
 const char* lid_method_name(LidMethod m);
-std::optional<LidMethod> parse_lid_method(std::string_view name);
-// The same as a Result: "unknown lid method 'x'; expected one of eyeball-only, ...".
+// The method of a name, or "unknown lid method 'x'; expected one of eyeball-only, ...".
 Result<LidMethod> lid_method_from_name(std::string_view name);
 // "eyeball-only, waters-linear, eye-muscle, palpebra"
 std::string lid_method_list();
