@@ -13,6 +13,7 @@
 #include "palpebra/head/head_rig.hpp"
 #include "palpebra/lids/eyelid_engine.hpp"
 #include "palpebra/lids/lid_method.hpp"
+#include "palpebra/lids/lid_method_traits.hpp"
 #include "palpebra/render/camera.hpp"
 #include "palpebra/render/renderer.hpp"
 
@@ -20,8 +21,7 @@ struct GLFWwindow;
 
 namespace palpebra::viewer {
 
-inline constexpr std::array<LidMethod, 4> kMethods = {LidMethod::eyeball_only, LidMethod::waters_linear,
-                                                      LidMethod::eye_muscle, LidMethod::palpebra};
+inline constexpr std::array<LidMethod, 4> kMethods = all_lid_methods();
 
 // One panel of the (split) view: a method's engine, its posed mesh, its renderer.
 struct Panel {

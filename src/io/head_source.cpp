@@ -23,7 +23,7 @@ Result<Mesh> load_head_mesh(const HeadSource& s) {
   }
   MeshLoadOptions options;
   if (!s.units.empty()) {
-    options.units = parse_units(s.units);
+    options.units = units_from_name(s.units);
     if (!options.units) return Error{"--units '" + s.units + "': expected mm, cm or m"};
   }
   return load_mesh(s.head, options);
