@@ -12,6 +12,7 @@
 #include "palpebra/head/builtin_head.hpp"
 #include "palpebra/io/mesh_file.hpp"
 #include "palpebra/io/scanned_head.hpp"
+#include "palpebra/lids/lid_method_traits.hpp"
 
 namespace palpebra::cli {
 
@@ -224,10 +225,10 @@ json fit_json(const ScanFit& f, ScanShape::Kind kind, const std::vector<uint32_t
 
 size_t scan_section_steps() { return 2 + std::size(kShapes) * 3; }
 
-Result<json> scan_section(const io::MeshWithTargets& kit, const std::string& source, const Tick& tick) {
-  json sec;
-  sec["path"] = source;
-  sec["present"] = true;
+namespace {
+
+// The kit's neutral head, auto-rigged, with normals.
+Result<Head> rig_scanned_head(const io::MeshWithTargets& kit, const std::string& source) {
   Head head;
   head.mesh = kit.mesh;
   RigReport report;
@@ -235,6 +236,11 @@ Result<json> scan_section(const io::MeshWithTargets& kit, const std::string& sou
   if (!rig) return Error{source + ": cannot rig this head: " + rig.error().message};
   head.rig = std::move(*rig);
   if (head.mesh.normals.size() != head.mesh.positions.size()) compute_normals(head.mesh);
+  return head;
+}
+
+// What the section measures, and how (sec's rig, lid_region and method).
+void describe_scan_method(json& sec) {
   sec["rig"] = "palpebra::auto_rig";
   sec["lid_region"] = {
       {"threshold_mm", kRegionThresholdMm},
@@ -251,121 +257,148 @@ Result<json> scan_section(const io::MeshWithTargets& kit, const std::string& sou
       "angle is reported too (rms_at_person_scaled_gaze_mm): one gaze for all. Blink shapes: gaze 0, "
       "thesis calibration, closure bisected so the upper margin midpoint matches the scan's. eyeball-only: lids at "
       "rest.";
-  // Thesis-calibrated engines for the blink shapes.
-  std::map<LidMethod, EyelidEngine> blink_engines;
-  for (LidMethod m : {LidMethod::waters_linear, LidMethod::eye_muscle, LidMethod::palpebra}) {
+}
+
+// The thesis-calibrated engine of every method whose lids move.
+Result<std::map<LidMethod, EyelidEngine>> thesis_engines(const Head& head) {
+  std::map<LidMethod, EyelidEngine> engines;
+  for (LidMethod m : lid_moving_methods()) {
     Result<Calibration> cal = calibrate(head, m, thesis_targets());
     if (!cal) return Error{"ICT head: " + cal.error().message};
     Result<EyelidEngine> e = EyelidEngine::create(head, m, *cal);
     if (!e) return Error{"ICT head: " + e.error().message};
-    blink_engines.emplace(m, std::move(*e));
+    engines.emplace(m, std::move(*e));
   }
-  tick("scan: ICT head rigged");
-  json shapes = json::array();
+  return engines;
+}
+
+// Method m fitted to one scanned shape: gaze fitted for the look shapes,
+// closure for the blink, AU7 / AU5 intensity for squint / wide.
+Result<ScanFit> fit_method_to_shape(const Head& head, LidMethod m, const EyelidEngine& engine, const ScanShape& sh,
+                                    const Mesh& scan, const std::vector<uint32_t>& region) {
+  ScanFit fit;
+  // The nasal direction is the eye's medial side: toward -X for the left
+  // eye (+X is the head's left), so looking in is yaw < 0 there.
+  const double nasal = sh.eye == Side::left ? -1.0 : 1.0;
+  if (sh.kind == ScanShape::blink) {
+    fit = fit_scan_blink(engine, sh.eye, scan, region);
+  } else if (sh.kind == ScanShape::in || sh.kind == ScanShape::out) {
+    const double sign = sh.kind == ScanShape::in ? nasal : -nasal;
+    fit = fit_scan_yaw(engine, sh.eye, scan, region, sign > 0 ? 0.0 : -40.0, sign > 0 ? 40.0 : 0.0);
+  } else if (sh.kind == ScanShape::squint || sh.kind == ScanShape::wide) {
+    fit = fit_scan_action_unit(engine, sh.eye, sh.kind == ScanShape::squint ? ActionUnit::au7 : ActionUnit::au5,
+                               scan, region);
+  } else {
+    ScanFitOptions o;
+    if (sh.kind == ScanShape::up) o.gaze_min_deg = 2.5, o.gaze_max_deg = 40;
+    else o.gaze_min_deg = -45, o.gaze_max_deg = -2.5;
+    Result<ScanFit> f = fit_scan_gaze(head, m, sh.eye, scan, region, o);
+    if (!f) return Error{std::string(sh.name) + ", " + lid_method_name(m) + ": " + f.error().message};
+    fit = std::move(*f);
+  }
+  return fit;
+}
+
+// Where palpebra is not below both thesis methods, and why (the section's notes).
+struct ScanShortfalls {
   json not_better = json::array();
   std::vector<std::string> why_lines;
   bool blink_not_better = false, gaze_not_better = false, other_not_better = false;
   std::vector<std::string> common_gaze_lines;
   double lash_swing_mm = 0;  // the scan's largest lash displacement on those blink shapes
-  std::vector<uint32_t> eyeball_vertices;
-  for (const EyeRig& e : head.rig.eyes)
-    eyeball_vertices.insert(eyeball_vertices.end(), e.eyeball.vertices.begin(), e.eyeball.vertices.end());
-  for (const ScanShape& sh : kShapes) {
-    Result<Mesh> scan = io::target_mesh(kit, sh.name);
-    if (!scan) return Error{source + ": " + scan.error().message};
-    const std::vector<uint32_t> region = moved_vertices(head.mesh, *scan, kRegionThresholdMm, eyeball_vertices);
-    json js;
-    js["shape"] = sh.name;
-    js["eye"] = side_name(sh.eye);
-    js["kind"] = kind_name(sh.kind);
-    js["region_vertices"] = region.size();
-    const MarginDisplacement md = margin_displacement(head.mesh, *scan, head.rig[sh.eye]);
-    js["scan_upper_mm"] = r3(md.upper_mm);
-    js["scan_lower_mm"] = r3(md.lower_mm);
-    json methods;
-    methods["eyeball-only"] = fit_json(scan_baseline(head, sh.eye, *scan, region), sh.kind, region);
-    std::map<LidMethod, double> rms;
-    for (LidMethod m : {LidMethod::waters_linear, LidMethod::eye_muscle, LidMethod::palpebra}) {
-      ScanFit fit;
-      // The nasal direction is the eye's medial side: toward -X for the left
-      // eye (+X is the head's left), so looking in is yaw < 0 there.
-      const double nasal = sh.eye == Side::left ? -1.0 : 1.0;
-      if (sh.kind == ScanShape::blink) {
-        fit = fit_scan_blink(blink_engines.at(m), sh.eye, *scan, region);
-      } else if (sh.kind == ScanShape::in || sh.kind == ScanShape::out) {
-        const double sign = sh.kind == ScanShape::in ? nasal : -nasal;
-        fit = fit_scan_yaw(blink_engines.at(m), sh.eye, *scan, region, sign > 0 ? 0.0 : -40.0, sign > 0 ? 40.0 : 0.0);
-      } else if (sh.kind == ScanShape::squint || sh.kind == ScanShape::wide) {
-        fit = fit_scan_action_unit(blink_engines.at(m), sh.eye,
-                                   sh.kind == ScanShape::squint ? ActionUnit::au7 : ActionUnit::au5, *scan, region);
-      } else {
-        ScanFitOptions o;
-        if (sh.kind == ScanShape::up) o.gaze_min_deg = 2.5, o.gaze_max_deg = 40;
-        else o.gaze_min_deg = -45, o.gaze_max_deg = -2.5;
-        Result<ScanFit> f = fit_scan_gaze(head, m, sh.eye, *scan, region, o);
-        if (!f) return Error{std::string(sh.name) + ", " + lid_method_name(m) + ": " + f.error().message};
-        fit = std::move(*f);
-      }
-      rms[m] = fit.error.rms_mm;
-      methods[lid_method_name(m)] = fit_json(fit, sh.kind, region);
-      tick(std::string("scan: ") + sh.name + ", " + lid_method_name(m));
+};
+
+// Whether palpebra is below both thesis methods on one shape (js), and if
+// not, by how much and where (sf).
+void record_shortfall(const ScanShape& sh, json& methods, std::map<LidMethod, double>& rms, json& js,
+                      ScanShortfalls& sf) {
+  const LidMethod best = rms[LidMethod::waters_linear] <= rms[LidMethod::eye_muscle] ? LidMethod::waters_linear
+                                                                                      : LidMethod::eye_muscle;
+  const bool better = rms[LidMethod::palpebra] < rms[best];
+  js["palpebra_below_thesis_methods"] = better;
+  if (sh.kind == ScanShape::up || sh.kind == ScanShape::down) {
+    const auto at_person = [&](LidMethod m) { return methods[lid_method_name(m)]["rms_at_person_scaled_gaze_mm"].get<double>(); };
+    const bool common = at_person(LidMethod::palpebra) < std::min(at_person(LidMethod::waters_linear), at_person(LidMethod::eye_muscle));
+    js["palpebra_below_thesis_methods_at_person_scaled_gaze"] = common;
+    if (!common) {
+      char buf[400];
+      std::snprintf(buf, sizeof buf, "%s at the person-scaled gaze (%+.1f deg, the same for every method): palpebra "
+                    "%.3f mm against waters-linear %.3f and eye-muscle %.3f mm.", sh.name,
+                    methods["palpebra"]["person_scaled_gaze_deg"].get<double>(), at_person(LidMethod::palpebra),
+                    at_person(LidMethod::waters_linear), at_person(LidMethod::eye_muscle));
+      sf.common_gaze_lines.push_back(buf);
     }
-    js["methods"] = methods;
-    const LidMethod best = rms[LidMethod::waters_linear] <= rms[LidMethod::eye_muscle] ? LidMethod::waters_linear
-                                                                                        : LidMethod::eye_muscle;
-    const bool better = rms[LidMethod::palpebra] < rms[best];
-    js["palpebra_below_thesis_methods"] = better;
-    if (sh.kind == ScanShape::up || sh.kind == ScanShape::down) {
-      const auto at_person = [&](LidMethod m) { return methods[lid_method_name(m)]["rms_at_person_scaled_gaze_mm"].get<double>(); };
-      const bool common = at_person(LidMethod::palpebra) < std::min(at_person(LidMethod::waters_linear), at_person(LidMethod::eye_muscle));
-      js["palpebra_below_thesis_methods_at_person_scaled_gaze"] = common;
-      if (!common) {
-        char buf[400];
-        std::snprintf(buf, sizeof buf, "%s at the person-scaled gaze (%+.1f deg, the same for every method): palpebra "
-                      "%.3f mm against waters-linear %.3f and eye-muscle %.3f mm.", sh.name,
-                      methods["palpebra"]["person_scaled_gaze_deg"].get<double>(), at_person(LidMethod::palpebra),
-                      at_person(LidMethod::waters_linear), at_person(LidMethod::eye_muscle));
-        common_gaze_lines.push_back(buf);
-      }
-    }
-    if (!better) {
-      not_better.push_back(sh.name);
-      char buf[640];
-      std::snprintf(buf, sizeof buf, "%s: palpebra %.3f mm RMS against %s %.3f mm (%+.3f mm, %+.1f %%).", sh.name,
-                    rms[LidMethod::palpebra], lid_method_name(best), rms[best], rms[LidMethod::palpebra] - rms[best],
-                    100.0 * (rms[LidMethod::palpebra] / rms[best] - 1.0));
-      std::string line = buf;
-      const json& pj = methods["palpebra"]["by_part"];
-      const json& tj = methods[lid_method_name(best)]["by_part"];
-      std::snprintf(buf, sizeof buf, " By part (RMS, palpebra vs %s): face skin %.3f vs %.3f, eyelashes %.3f vs %.3f, "
-                    "socket and tear meshes %.3f vs %.3f mm.", lid_method_name(best),
-                    pj["face"]["rms_mm"].get<double>(), tj["face"]["rms_mm"].get<double>(),
-                    pj["eyelashes"]["rms_mm"].get<double>(), tj["eyelashes"]["rms_mm"].get<double>(),
-                    pj["eye_socket_and_tear_meshes"]["rms_mm"].get<double>(),
-                    tj["eye_socket_and_tear_meshes"]["rms_mm"].get<double>());
-      line += buf;
-      if (sh.kind == ScanShape::blink) {
-        std::snprintf(buf, sizeof buf, " At each method's closure of least RMS error, palpebra %.3f mm vs %s %.3f mm.",
-                      methods["palpebra"]["rms_at_blink_of_least_rms_mm"].get<double>(), lid_method_name(best),
-                      methods[lid_method_name(best)]["rms_at_blink_of_least_rms_mm"].get<double>());
-        line += buf;
-      }
-      why_lines.push_back(line);
-      if (sh.kind == ScanShape::blink) {
-        blink_not_better = true;
-        lash_swing_mm = std::max(lash_swing_mm, methods["eyeball-only"]["by_part"]["eyelashes"]["max_mm"].get<double>());
-      }
-      else if (sh.kind == ScanShape::up || sh.kind == ScanShape::down) gaze_not_better = true;
-      else other_not_better = true;
-    }
-    shapes.push_back(js);
   }
-  sec["shapes"] = shapes;
-  sec["palpebra_not_below_thesis_methods"] = not_better;
-  if (!common_gaze_lines.empty()) {
+  if (!better) {
+    sf.not_better.push_back(sh.name);
+    char buf[640];
+    std::snprintf(buf, sizeof buf, "%s: palpebra %.3f mm RMS against %s %.3f mm (%+.3f mm, %+.1f %%).", sh.name,
+                  rms[LidMethod::palpebra], lid_method_name(best), rms[best], rms[LidMethod::palpebra] - rms[best],
+                  100.0 * (rms[LidMethod::palpebra] / rms[best] - 1.0));
+    std::string line = buf;
+    const json& pj = methods["palpebra"]["by_part"];
+    const json& tj = methods[lid_method_name(best)]["by_part"];
+    std::snprintf(buf, sizeof buf, " By part (RMS, palpebra vs %s): face skin %.3f vs %.3f, eyelashes %.3f vs %.3f, "
+                  "socket and tear meshes %.3f vs %.3f mm.", lid_method_name(best),
+                  pj["face"]["rms_mm"].get<double>(), tj["face"]["rms_mm"].get<double>(),
+                  pj["eyelashes"]["rms_mm"].get<double>(), tj["eyelashes"]["rms_mm"].get<double>(),
+                  pj["eye_socket_and_tear_meshes"]["rms_mm"].get<double>(),
+                  tj["eye_socket_and_tear_meshes"]["rms_mm"].get<double>());
+    line += buf;
+    if (sh.kind == ScanShape::blink) {
+      std::snprintf(buf, sizeof buf, " At each method's closure of least RMS error, palpebra %.3f mm vs %s %.3f mm.",
+                    methods["palpebra"]["rms_at_blink_of_least_rms_mm"].get<double>(), lid_method_name(best),
+                    methods[lid_method_name(best)]["rms_at_blink_of_least_rms_mm"].get<double>());
+      line += buf;
+    }
+    sf.why_lines.push_back(line);
+    if (sh.kind == ScanShape::blink) {
+      sf.blink_not_better = true;
+      sf.lash_swing_mm = std::max(sf.lash_swing_mm, methods["eyeball-only"]["by_part"]["eyelashes"]["max_mm"].get<double>());
+    }
+    else if (sh.kind == ScanShape::up || sh.kind == ScanShape::down) sf.gaze_not_better = true;
+    else sf.other_not_better = true;
+  }
+}
+
+// One scanned shape: its region, the scan's margin displacement and every
+// method's fit (js["methods"]); records where palpebra falls short.
+Result<json> scan_shape(const Head& head, const io::MeshWithTargets& kit, const std::string& source,
+                        const ScanShape& sh, const std::vector<uint32_t>& eyeball_vertices,
+                        const std::map<LidMethod, EyelidEngine>& engines, ScanShortfalls& sf, const Tick& tick) {
+  Result<Mesh> scan = io::target_mesh(kit, sh.name);
+  if (!scan) return Error{source + ": " + scan.error().message};
+  const std::vector<uint32_t> region = moved_vertices(head.mesh, *scan, kRegionThresholdMm, eyeball_vertices);
+  json js;
+  js["shape"] = sh.name;
+  js["eye"] = side_name(sh.eye);
+  js["kind"] = kind_name(sh.kind);
+  js["region_vertices"] = region.size();
+  const MarginDisplacement md = margin_displacement(head.mesh, *scan, head.rig[sh.eye]);
+  js["scan_upper_mm"] = r3(md.upper_mm);
+  js["scan_lower_mm"] = r3(md.lower_mm);
+  json methods;
+  methods["eyeball-only"] = fit_json(scan_baseline(head, sh.eye, *scan, region), sh.kind, region);
+  std::map<LidMethod, double> rms;
+  for (LidMethod m : lid_moving_methods()) {
+    Result<ScanFit> fit = fit_method_to_shape(head, m, engines.at(m), sh, *scan, region);
+    if (!fit) return fit.error();
+    rms[m] = fit->error.rms_mm;
+    methods[lid_method_name(m)] = fit_json(*fit, sh.kind, region);
+    tick(std::string("scan: ") + sh.name + ", " + lid_method_name(m));
+  }
+  js["methods"] = methods;
+  record_shortfall(sh, methods, rms, js, sf);
+  return js;
+}
+
+// The section's notes on the shapes where palpebra is not below both thesis methods.
+void note_shortfalls(const ScanShortfalls& sf, json& sec) {
+  sec["palpebra_not_below_thesis_methods"] = sf.not_better;
+  if (!sf.common_gaze_lines.empty()) {
     std::string t = "At its own best gaze palpebra is compared above; at one common gaze it is not below both thesis "
                     "methods on: ";
-    for (const std::string& l : common_gaze_lines) t += l + " ";
+    for (const std::string& l : sf.common_gaze_lines) t += l + " ";
     t += "Why: with its midpoints matched, palpebra's lid shape depends on the gaze only through its globe contact: "
          "the cornea, turned with the eye, pushes the lid skin outward where it passes beneath. At the larger "
          "person-scaled angle that push takes the lid skin further from the scan's shape than at palpebra's own best "
@@ -373,12 +406,12 @@ Result<json> scan_section(const io::MeshWithTargets& kit, const std::string& sou
          "palpebra's RMS against the angle is in rms_curve.";
     sec["at_person_scaled_gaze_note"] = t;
   }
-  if (!why_lines.empty()) {
+  if (!sf.why_lines.empty()) {
     std::string why;
-    for (const std::string& l : why_lines) why += l + " ";
+    for (const std::string& l : sf.why_lines) why += l + " ";
     char swing[32];
-    std::snprintf(swing, sizeof swing, "%.1f", lash_swing_mm);
-    if (blink_not_better)
+    std::snprintf(swing, sizeof swing, "%.1f", sf.lash_swing_mm);
+    if (sf.blink_not_better)
       why += "Why (blink shapes): at gaze 0 every method's contraction is 0, so all methods close the lids through the "
              "same closure path (blink_closure.cpp); they differ only in its per-vertex weights (palpebra: the "
              "geodesic band along the skin; waters-linear and eye-muscle: Waters' orbicularis sphincter field) and in "
@@ -387,28 +420,56 @@ Result<json> scan_section(const io::MeshWithTargets& kit, const std::string& sou
              "down with the closing lid (up to " + std::string(swing) + " mm at their tips), so the lashes dominate the error. The gap is a "
              "matter of those weights, not of the gaze coupling palpebra adds; palpebra's shape parameters are not "
              "fitted to this scan. ";
-    if (gaze_not_better)
+    if (sf.gaze_not_better)
       why += "Why (gaze shapes): see by_part for where the error lies; palpebra's shape parameters are not fitted to "
              "this scan. ";
-    if (other_not_better)
+    if (sf.other_not_better)
       why += "Why (horizontal gaze, squint, wide): the thesis calibration and the action units' fields are the same "
              "for every method at gaze 0; palpebra's lids follow 0.2 of the yaw, the thesis methods' none; see by_part. ";
     sec["not_below_why"] = why.substr(0, why.size() - 1);
   }
-  // The closed seam and the folds on the ICT head (evaluation_seam.hpp), with
-  // an eyeball-only engine beside the thesis-calibrated ones.
-  {
-    Result<EyelidEngine> still = EyelidEngine::create(head, LidMethod::eyeball_only, Calibration{});
-    if (!still) return Error{"ICT head: " + still.error().message};
-    std::vector<const EyelidEngine*> engines{&*still};
-    for (LidMethod m : {LidMethod::waters_linear, LidMethod::eye_muscle, LidMethod::palpebra})
-      engines.push_back(&blink_engines.at(m));
-    Result<SeamAndFolds> sf = seam_and_folds(engines);
-    if (!sf) return Error{"ICT head: " + sf.error().message};
-    sec["closed_seam"] = std::move(sf->closed_seam);
-    sec["folds"] = std::move(sf->folds);
-    tick("scan: ICT closed seam and folds");
+}
+
+// The closed seam and the folds on the ICT head (evaluation_seam.hpp), with
+// an eyeball-only engine beside the thesis-calibrated ones.
+Result<void> seam_and_folds_section(const Head& head, const std::map<LidMethod, EyelidEngine>& engines, json& sec) {
+  Result<EyelidEngine> still = EyelidEngine::create(head, LidMethod::eyeball_only, Calibration{});
+  if (!still) return Error{"ICT head: " + still.error().message};
+  std::vector<const EyelidEngine*> all{&*still};
+  for (LidMethod m : lid_moving_methods()) all.push_back(&engines.at(m));
+  Result<SeamAndFolds> sf = seam_and_folds(all);
+  if (!sf) return Error{"ICT head: " + sf.error().message};
+  sec["closed_seam"] = std::move(sf->closed_seam);
+  sec["folds"] = std::move(sf->folds);
+  return {};
+}
+
+}  // namespace
+
+Result<json> scan_section(const io::MeshWithTargets& kit, const std::string& source, const Tick& tick) {
+  json sec;
+  sec["path"] = source;
+  sec["present"] = true;
+  Result<Head> head = rig_scanned_head(kit, source);
+  if (!head) return head.error();
+  describe_scan_method(sec);
+  Result<std::map<LidMethod, EyelidEngine>> engines = thesis_engines(*head);
+  if (!engines) return engines.error();
+  tick("scan: ICT head rigged");
+  std::vector<uint32_t> eyeball_vertices;
+  for (const EyeRig& e : head->rig.eyes)
+    eyeball_vertices.insert(eyeball_vertices.end(), e.eyeball.vertices.begin(), e.eyeball.vertices.end());
+  json shapes = json::array();
+  ScanShortfalls shortfalls;
+  for (const ScanShape& sh : kShapes) {
+    Result<json> js = scan_shape(*head, kit, source, sh, eyeball_vertices, *engines, shortfalls, tick);
+    if (!js) return js.error();
+    shapes.push_back(std::move(*js));
   }
+  sec["shapes"] = shapes;
+  note_shortfalls(shortfalls, sec);
+  if (Result<void> ok = seam_and_folds_section(*head, *engines, sec); !ok) return ok.error();
+  tick("scan: ICT closed seam and folds");
   return sec;
 }
 
