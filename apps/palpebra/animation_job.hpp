@@ -25,10 +25,6 @@ struct Animation {
 Result<std::optional<double>> parse_light_option(const std::string& text);
 constexpr const char* kLightHelp =
     "luminance the pupils adapt to (cd/m^2, 1e-6 to 1e6; overrides the spec's pupil.light_cd_m2; default 100)";
-
-// The engine's input for one frame.
-LidState lid_state_of(const FrameState& frame);
-
 struct GlbReport {
   size_t targets = 0, named_targets = 0;
   double rms_mm = 0, max_mm = 0;  // morph-basis reconstruction error over the lid region

@@ -31,10 +31,12 @@ FrameState ImportedGazeAnimator::step(double t, const Gaze& gaze, const std::opt
       }
     }
   }
+  std::array<std::array<double, 2>, 2> lid_pitch{};
   for (int i = 0; i < 2; ++i) {
     const double lid = o_.lid_saccades ? lids_[i].step(t, gaze.eye[i].pitch_deg) : gaze.eye[i].pitch_deg;
-    f.lid_pitch_deg[i] = {lid, lid};
+    lid_pitch[i] = {lid, lid};
   }
+  f.lid_pitch_deg = lid_pitch;
   // Convergence: the left eye (+X) turns toward -X for a near point, the right toward +X.
   const double pupil = pupil_.step(t, near_dioptres(gaze.eye[1].yaw_deg - gaze.eye[0].yaw_deg, kMeanIpdMm));
   f.pupil_mm = {pupil, pupil};
