@@ -110,7 +110,7 @@ Result<void> make_clip(const DatasetOptions& o, const fs::path& dir, FrameRender
   ordered_json frame_list = ordered_json::array();
   for (int n = 0; !engine->done(); ++n) {
     const FrameState fs_ = engine->step();
-    LidState s = to_lid_state(fs_);
+    LidState s = fs_;  // a FrameState is the LidState it carries
     s.expression = combine_expressions(s.expression, v.expression);
     if (Result<LidState> ok = validate_lid_state(s); !ok) return ok.error();
     Result<DatasetFrame> f = frames.render(v, s, fs_.pupil_mm);
