@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <set>
 #include <nlohmann/json.hpp>
 
 #include "cli/cli_support.hpp"
@@ -61,6 +62,29 @@ TEST(DatasetCommand, UnionOfShardsEqualsOneProcess) {
     for (auto& [k, v] : tree(part)) merged[k] = v;
   }
   EXPECT_TRUE(merged == want);
+}
+
+// Contract (items 1, 2): with --heads, each sample draws its head from (seed,
+// index); the renderer switches heads between samples (the mesh uploaded again,
+// the rig and engine loaded once), and still the union of shards equals one
+// process byte for byte. The list: the built-in head and the shipped scan.
+TEST(DatasetCommand, MixedHeadsAreDeterministicBySample) {
+  const fs::path heads = cli_scratch("two_heads.txt");
+  std::ofstream(heads) << "builtin\ndefault   # the shipped scan\n";
+  const std::string args = "dataset --heads " + shell_quoted(heads) + " --count 6 --size 48x32 --seed 4";
+  const fs::path one = cli_scratch("dataset_heads_one"), parts = cli_scratch("dataset_heads_shards");
+  fs::remove_all(one);
+  fs::remove_all(parts);
+  ASSERT_EQ(run_cli(args + " --out " + shell_quoted(one)).exit_code, 0);
+  for (const char* s : {"1/2", "0/2"}) ASSERT_EQ(run_cli(args + " --shard " + s + " --out " + shell_quoted(parts)).exit_code, 0);
+  EXPECT_TRUE(tree(one) == tree(parts));
+  std::set<std::string> names;
+  for (int i = 0; i < 6; ++i) {
+    char name[64];
+    std::snprintf(name, sizeof name, "samples/%08d.json", i);
+    names.insert(json::parse(slurp(one / name))["head"]["name"].get<std::string>());
+  }
+  EXPECT_EQ(names, (std::set<std::string>{"builtin", "default"}));
 }
 
 // Contract (item 3): a re-run skips complete samples and redoes the rest: a
