@@ -3,6 +3,7 @@
 #include <sys/resource.h>
 
 #include <charconv>
+#include <cmath>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -103,6 +104,17 @@ Result<void> make_clip(const DatasetOptions& o, const fs::path& dir, FrameRender
   spec.fps = o.fps;
   spec.seed = dataset::sample_stream(o.seed, v.index, dataset::SamplePurpose::behaviour).next_u32();
   spec.mode = GazeMode::listening;
+  // The light level whose steady pupil (Watson & Yellott's unified formula,
+  // pupil.hpp) is the sample's drawn diameter: the clip's pupil starts there,
+  // then follows the light reflex, the near response and hippus.
+  {
+    double lo = -4, hi = 6;  // log10 cd/m^2; the diameter falls as the light rises
+    for (int it = 0; it < 60; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      (unified_pupil_mm(std::pow(10.0, mid), spec.pupil.field_deg, spec.pupil.age_years) > v.pupil_diameter_mm ? lo : hi) = mid;
+    }
+    spec.pupil.light_cd_m2 = std::pow(10.0, 0.5 * (lo + hi));
+  }
   Result<BehaviourEngine> engine = BehaviourEngine::create(spec, (*h)->head.rig.eyeballs());
   if (!engine) return engine.error();
   const std::string stem = sample_stem(v.index);
@@ -136,6 +148,7 @@ Result<void> make_clip(const DatasetOptions& o, const fs::path& dir, FrameRender
   r["fps"] = o.fps;
   r["seconds"] = o.sequence_s;
   r["behaviour_seed"] = spec.seed;
+  r["light_cd_m2"] = rounded(spec.pupil.light_cd_m2, 6);
   r["frames"] = frame_list;
   return write_sample(dir, v.index, files, std::move(r));
 }
