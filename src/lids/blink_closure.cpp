@@ -104,6 +104,18 @@ Result<void> closure_weights_sphincter(const Mesh& rest, const EyeRig& rig, EyeL
   return {};
 }
 
+void seam_squeeze_weights(EyeLids& lids) {
+  const LidRegions& R = lids.regions;
+  lids.seam_squeeze.assign(R.vertices.size(), 0.f);
+  for (size_t i = 0; i < R.vertices.size(); ++i) {
+    const EyeLids::SlotLerp& su = lids.upper_slot[i];
+    if (su.a >= lids.knot_thickness.size() || su.b >= lids.knot_thickness.size()) continue;
+    const float dc = (1 - su.t) * lids.knot_thickness[su.a] + su.t * lids.knot_thickness[su.b];
+    const float w = std::max(0.f, lids.closure_weight[i]) * R.edge_share[i];
+    lids.seam_squeeze[i] = std::clamp(0.5f * dc * w, 0.f, std::max(0.f, R.rest_clearance_mm[i]));
+  }
+}
+
 void apply_blink_closure(const EyeLids& lids, double blink, Mesh& out) {
   const LidRegions& R = lids.regions;
   const EyeFrame& F = R.frame;
@@ -121,6 +133,12 @@ void apply_blink_closure(const EyeLids& lids, double blink, Mesh& out) {
   auto at = [](const std::array<float, EyeLids::kMaxMarginVertices>& a, const EyeLids::SlotLerp& s) {
     return double((1 - s.t) * a[s.a] + s.t * a[s.b]);
   };
+  // The lower edge at the upper edge's vertices (knot_lower): the seam's knots.
+  std::array<float, EyeLids::kMaxMarginVertices> kx, kphi;
+  for (size_t j = 0; j < lids.closure_upper_slots; ++j) {
+    kx[j] = float(at(mx, lids.knot_lower[j]));
+    kphi[j] = float(at(mphi, lids.knot_lower[j]));
+  }
   const double lam = kLowerLidClosureShare;
   for (size_t i = 0; i < R.vertices.size(); ++i) {
     const float w = lids.closure_weight[i];
@@ -131,12 +149,31 @@ void apply_blink_closure(const EyeLids& lids, double blink, Mesh& out) {
     // M. Where the two lids' skin meets beyond the canthi, the two targets are
     // blended by the vertex's share of the upper lid (edge_share: by its distances
     // to the two visible edges) so the closure stays continuous.
+    // The lower edge's point K here is read off the seam's knots, between the
+    // upper edge's vertices as U is (knot_lower): M = K + λ·(U − K). The lower
+    // lid's own point L is K plus the lower edge's detail between the knots,
+    // which the lower lid gives up as it closes (1 − share of K − L), so both
+    // closed edges lie on one curve whose knots are the upper edge's vertices.
     const float share = R.edge_share[i];
-    const double gap = std::max(0.0, at(mphi, su) - at(mphi, sl));
-    const double dphi = (lam - share) * gap;
-    const double ddx = at(mx, su) - at(mx, sl), ddr = at(mr, su) - at(mr, sl);
-    const double dx = (lam - share) * ddx;
-    const double dr = (lam - share) * ddr;
+    const double gap = std::max(0.0, at(mphi, su) - at(kphi, su));
+    const double dphi = (1 - share) * (at(kphi, su) - at(mphi, sl)) + (lam - share) * gap;
+    const double dx = (1 - share) * (at(kx, su) - at(mx, sl)) + (lam - share) * (at(mx, su) - at(kx, su));
+    // Off the axis (ρ) the lower edge is not read off the knots (its distance
+    // dips where it curls in toward the caruncle; pulling that to the chord
+    // would press the lower lid into the globe there, and the contact would
+    // push it out along the ray, sideways off the seam): the lids meet at
+    // M = L + λ·(U − L) as before, and the seam lies half of knot_thickness
+    // farther out than that. Where the upper edge stands off the globe more than the lower one
+    // (ICT-FaceKit: up to 1 mm where the lower edge curls in toward the
+    // caruncle, 0.3-0.5 mm laterally), the lower edge comes out by half the
+    // step and the upper lid is pressed by the other half where they meet
+    // (seam_squeeze: the globe contact lets it give up that much of its rest
+    // clearance), so the contact does not push the closed upper edge out
+    // along the ray from the centre, off the seam (before: a gap of up to
+    // 0.3 mm, an overhang of 1.4 mm), and the lower lid stands off the globe
+    // by at most half the step.
+    const double dc = 0.5 * ((1 - su.t) * lids.knot_thickness[su.a] + su.t * lids.knot_thickness[su.b]);
+    const double dr = (lam - share) * (at(mr, su) - at(mr, sl)) + dc;
     const float bw = float(blink) * w;
     const uint32_t v = R.vertices[i];
     const Vec3 l = F.to_local(out.positions[v]);

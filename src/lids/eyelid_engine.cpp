@@ -64,6 +64,7 @@ void keep_only_moving(EyeLids& L) {
   keep_entries(L.nasal_reach, keep);
   keep_entries(L.nasal_taper, keep);
   keep_entries(L.contact_weight, keep);
+  keep_entries(L.seam_squeeze, keep);
   keep_entries(L.upper_slot, keep);
   keep_entries(L.lower_slot, keep);
 }
@@ -126,8 +127,29 @@ Result<EngineData> EngineData::build(const Head& head, LidMethod method) {
       L.upper_slot[i] = {slot_of(R.edge_upper[i].a, true), slot_of(R.edge_upper[i].b, true), R.edge_upper[i].t};
       L.lower_slot[i] = {slot_of(R.edge_lower[i].a, false), slot_of(R.edge_lower[i].b, false), R.edge_lower[i].t};
     }
+    L.closure_upper_slots = vis_up.size();
+    L.knot_lower.assign(vis_up.size(), EyeLids::SlotLerp{uint16_t(vis_up.size()), uint16_t(vis_up.size()), 0.f});
+    for (size_t j = 0; j < vis_up.size(); ++j) {
+      const auto it = std::lower_bound(R.vertices.begin(), R.vertices.end(), vis_up[j]);
+      if (it != R.vertices.end() && *it == vis_up[j]) L.knot_lower[j] = L.lower_slot[size_t(it - R.vertices.begin())];
+    }
+    {
+      std::vector<float> clearance(nm, 0.f);
+      for (size_t j = 0; j < nm; ++j) {
+        const auto it = std::lower_bound(R.vertices.begin(), R.vertices.end(), L.margin_vertices[j]);
+        if (it != R.vertices.end() && *it == L.margin_vertices[j])
+          clearance[j] = R.rest_clearance_mm[size_t(it - R.vertices.begin())];
+      }
+      L.knot_thickness.assign(vis_up.size(), 0.f);
+      for (size_t j = 0; j < vis_up.size(); ++j) {
+        const EyeLids::SlotLerp& k = L.knot_lower[j];
+        if (k.a >= nm || k.b >= nm) continue;
+        L.knot_thickness[j] = std::max(0.f, clearance[j] - ((1 - k.t) * clearance[k.a] + k.t * clearance[k.b]));
+      }
+    }
     const Result<void> ok = set_up_lids(lid_method_traits(method), rest, rig, L);
     if (!ok) return Error{std::string(side_name(Side(e))) + " eye: " + ok.error().message};
+    seam_squeeze_weights(L);
     L.contact_weight.resize(R.vertices.size());
     for (size_t i = 0; i < R.vertices.size(); ++i) {
       const float c0 = R.rest_clearance_mm[i];
@@ -224,7 +246,7 @@ void EngineData::pose_eye_reference(const Head& head, int e, const EyeDrive& dri
   if (drive.skin) apply_expression_skin(expression.eyes[size_t(e)], *drive.skin, rest, out);
   else reset_expression_skin(expression.eyes[size_t(e)], rest, out);
   const double contact = lid_method_traits(method).contact_strength(drive.blink);
-  if (contact > 0) keep_lid_on_globe(L, drive.gaze, contact, out);
+  if (contact > 0) keep_lid_on_globe(L, drive.gaze, contact, drive.blink, out);
   move_attached_reference(L, rest, out);
 }
 

@@ -86,8 +86,11 @@ struct LidKernelData {
   std::vector<float> closure, nasal, closure_share;  // closure_share: the visible edges' upper_share (edge_share)
   std::vector<int32_t> ua, ub, la, lb;
   std::vector<float> ut, lt;
+  // EyeLids::knot_lower as arrays (slots into the margin arrays).
+  std::vector<int32_t> ka, kb;
+  std::vector<float> kt, kdc;  // kdc: EyeLids::knot_thickness
   // Contact: weight and the clearance to keep.
-  std::vector<float> contact, keep;
+  std::vector<float> contact, keep, squeeze;  // squeeze: EyeLids::seam_squeeze
   // Per margin slot (EyeLids::margin_vertices): its entry here, or -1 for a
   // margin vertex no stage moves, and then its rest position (eye frame).
   std::vector<int32_t> margin_entry;
@@ -140,6 +143,25 @@ struct EyeLids {
     float t = 0;
   };
   std::vector<SlotLerp> upper_slot, lower_slot;
+  // Per upper-edge slot j (margin_vertices[0, closure_upper_slots)): where its
+  // canthal coordinate falls on the lower edge. The seam the closure makes is
+  // the lower edge sampled at the upper edge's vertices (the coarser row on a
+  // scan) and interpolated between them as the upper edge is, so the closed
+  // upper edge lies on it between its own vertices (blink_closure.cpp).
+  std::vector<SlotLerp> knot_lower;
+  // Per upper-edge slot: how much more the upper edge stands off the globe at
+  // rest than the lower edge at the same canthal coordinate (mm, >= 0). The
+  // closed seam lies that much farther off the eye's horizontal axis than the
+  // lower edge, so the upper lid keeps its thickness where it meets the lower
+  // one and the globe contact has nothing to push (pushing out along the ray
+  // from the centre would shift the edge off the seam).
+  std::vector<float> knot_thickness;
+  // Per region vertex: how much of its rest clearance the globe contact lets
+  // it give up at full closure (mm): the upper lid's skin is pressed by half
+  // the thickness step where it meets the lower lid (blink_closure.cpp), and
+  // never below the globe's surface.
+  std::vector<float> seam_squeeze;
+  size_t closure_upper_slots = 0;
   static constexpr size_t kMaxMarginVertices = 1024;
   // The muscles placed (for muscle methods and reports).
   LinearMuscle upper_linear, lower_linear;
@@ -212,13 +234,15 @@ void deform_static(const EyeLids& lids, const Mesh& rest, Mesh& out);
 // Closure weights: geodesic (palpebra, eyeball-only) or the orbicularis
 // sphincter's field (muscle methods).
 void closure_weights_geodesic(EyeLids& lids);
+// EyeLids::seam_squeeze, from the closure weights and knot_thickness.
+void seam_squeeze_weights(EyeLids& lids);
 Result<void> closure_weights_sphincter(const Mesh& rest, const EyeRig& rig, EyeLids& lids);
 // Rotates the lids shut on arcs about the eye's horizontal axis by `blink`.
 void apply_blink_closure(const EyeLids& lids, double blink, Mesh& out);
 // Pushes lid skin out along the ray from the eye's centre so it keeps at least
 // its rest clearance over the current globe (cornea turned to `gaze`), scaled by
 // `strength` in [0, 1].
-void keep_lid_on_globe(const EyeLids& lids, const Vec3& gaze, double strength, Mesh& out);
+void keep_lid_on_globe(const EyeLids& lids, const Vec3& gaze, double strength, double blink, Mesh& out);
 
 // The fused pass (lid_pose_kernel.cpp): the method's gaze stage, blink closure
 // and globe contact (with `contact` strength) of every region vertex in one

@@ -26,7 +26,7 @@
 
 namespace palpebra::detail {
 
-void keep_lid_on_globe(const EyeLids& lids, const Vec3& gaze, double strength, Mesh& out) {
+void keep_lid_on_globe(const EyeLids& lids, const Vec3& gaze, double strength, double blink, Mesh& out) {
   const LidRegions& R = lids.regions;
   const Eyeball& eye = lids.eyeball;
   const EyeballSurface surface = eyeball_surface(eye, gaze);  // per-eye constants, once per frame
@@ -38,7 +38,10 @@ void keep_lid_on_globe(const EyeLids& lids, const Vec3& gaze, double strength, M
     const float r = q.norm();
     if (r <= 1e-6f) continue;
     const Vec3 dir = q / r;
-    const float target = surface.radius_along(dir) + contact_keep_mm(R.rest_clearance_mm[i]);
+    // In a blink the upper lid gives up seam_squeeze of it where it meets the
+    // lower lid (blink_closure.cpp).
+    const float target =
+        surface.radius_along(dir) + contact_keep_mm(R.rest_clearance_mm[i]) - float(blink) * lids.seam_squeeze[i];
     if (r < target) out.positions[v] = eye.centre + (r + w * (target - r)) * dir;
   }
 }

@@ -96,6 +96,8 @@ GazeDrive gaze_drive(LidMethod method, const EyeDrive& d) {
 // the gaze stage leaves them (apply_blink_closure's mx, mr, mphi).
 struct Margins {
   std::array<float, EyeLids::kMaxMarginVertices> x, r, phi;
+  // The lower edge at the upper edge's vertices (EyeLids::knot_lower).
+  std::array<float, EyeLids::kMaxMarginVertices> kx, kphi;
 };
 
 void margins_after_gaze(const LidKernelData& K, LidMethod method, const GazeDrive& g, Margins& m) {
@@ -110,6 +112,12 @@ void margins_after_gaze(const LidKernelData& K, LidMethod method, const GazeDriv
     m.x[j] = x;
     m.r[j] = std::sqrt(y * y + z * z);
     m.phi[j] = std::atan2(y, z);
+  }
+  for (size_t j = 0; j < K.ka.size(); ++j) {
+    const float t = K.kt[j];
+    const size_t a = size_t(K.ka[j]), b = size_t(K.kb[j]);
+    m.kx[j] = (1 - t) * m.x[a] + t * m.x[b];
+    m.kphi[j] = (1 - t) * m.phi[a] + t * m.phi[b];
   }
 }
 
@@ -126,16 +134,19 @@ void margins_after_gaze(const LidKernelData& K, LidMethod method, const GazeDriv
     const float *share = K.closure_share.data() + b, *w = K.closure.data() + b;
     const int32_t *ua = K.ua.data() + b, *ub = K.ub.data() + b, *la = K.la.data() + b, *lb = K.lb.data() + b;
     const float *ut = K.ut.data() + b, *lt = K.lt.data() + b;
+    const float* kdc = K.kdc.data();
     for (size_t i = 0; i < n; ++i) {
       auto at = [&](const std::array<float, EyeLids::kMaxMarginVertices>& a, int32_t s0, int32_t s1, float t) {
         return (1 - t) * a[size_t(s0)] + t * a[size_t(s1)];
       };
-      const float f = lam - share[i];
-      const float gap = std::max(0.f, at(m.phi, ua[i], ub[i], ut[i]) - at(m.phi, la[i], lb[i], lt[i]));
+      const float f = lam - share[i], g = 1 - share[i];
+      const float kphi = at(m.kphi, ua[i], ub[i], ut[i]), kx = at(m.kx, ua[i], ub[i], ut[i]);
+      const float gap = std::max(0.f, at(m.phi, ua[i], ub[i], ut[i]) - kphi);
       bw[i] = blink * std::max(w[i], 0.f);  // the reference skips w <= 0
-      dphi[i] = bw[i] * (f * gap);
-      dx[i] = bw[i] * (f * (at(m.x, ua[i], ub[i], ut[i]) - at(m.x, la[i], lb[i], lt[i])));
-      dr[i] = bw[i] * (f * (at(m.r, ua[i], ub[i], ut[i]) - at(m.r, la[i], lb[i], lt[i])));
+      dphi[i] = bw[i] * (g * (kphi - at(m.phi, la[i], lb[i], lt[i])) + f * gap);
+      dx[i] = bw[i] * (g * (kx - at(m.x, la[i], lb[i], lt[i])) + f * (at(m.x, ua[i], ub[i], ut[i]) - kx));
+      const float dc = 0.5f * ((1 - ut[i]) * kdc[ua[i]] + ut[i] * kdc[ub[i]]);
+      dr[i] = bw[i] * (f * (at(m.r, ua[i], ub[i], ut[i]) - at(m.r, la[i], lb[i], lt[i])) + dc);
     }
   }
   const float* nasal = K.nasal.data() + b;
@@ -176,9 +187,9 @@ void margins_after_gaze(const LidKernelData& K, LidMethod method, const GazeDriv
 // table and does the radius in the first loop.
 template <bool kMeasured>
 [[gnu::always_inline]] inline void contact_loop(const LidKernelData& K, const Eyeball& eye, const EyeballSurface& surface,
-                                                float strength, size_t b, size_t e, float* __restrict x, float* __restrict y,
-                                                float* __restrict z) {
-  const float *cw = K.contact.data() + b, *keep = K.keep.data() + b;
+                                                float strength, float blink, size_t b, size_t e, float* __restrict x,
+                                                float* __restrict y, float* __restrict z) {
+  const float *cw = K.contact.data() + b, *keep = K.keep.data() + b, *squeeze = K.squeeze.data() + b;
   const size_t n = e - b;
   const float cx = eye.centre.x(), cy = eye.centre.y(), cz = eye.centre.z();
   const float ax = surface.axis.x(), ay = surface.axis.y(), az = surface.axis.z();
@@ -216,7 +227,7 @@ template <bool kMeasured>
   for (size_t i = 0; i < n; ++i) {
     const float w = strength * cw[i];
     const float r = rr[i];
-    const float target = radius[i] + keep[i];
+    const float target = radius[i] + keep[i] - blink * squeeze[i];
     const bool push = w > 0 && r > 1e-6f && r < target;
     const float nr = r + w * (target - r);
     x[i] = push ? cx + nr * ux[i] : x[i];
@@ -226,9 +237,9 @@ template <bool kMeasured>
 }
 
 [[gnu::always_inline]] inline void contact_stage(const LidKernelData& K, const Eyeball& eye, const EyeballSurface& surface, float strength,
-                   size_t b, size_t e, float* __restrict x, float* __restrict y, float* __restrict z) {
-  if (surface.measured) contact_loop<true>(K, eye, surface, strength, b, e, x, y, z);
-  else contact_loop<false>(K, eye, surface, strength, b, e, x, y, z);
+                   float blink, size_t b, size_t e, float* __restrict x, float* __restrict y, float* __restrict z) {
+  if (surface.measured) contact_loop<true>(K, eye, surface, strength, blink, b, e, x, y, z);
+  else contact_loop<false>(K, eye, surface, strength, blink, b, e, x, y, z);
 }
 
 }  // namespace
@@ -283,8 +294,11 @@ void build_lid_kernel(const Mesh& rest, LidMethod method, EyeLids& L) {
     K.ua[k] = L.upper_slot[i].a, K.ub[k] = L.upper_slot[i].b, K.ut[k] = L.upper_slot[i].t;
     K.la[k] = L.lower_slot[i].a, K.lb[k] = L.lower_slot[i].b, K.lt[k] = L.lower_slot[i].t;
   }
+  for (const EyeLids::SlotLerp& s : L.knot_lower) K.ka.push_back(s.a), K.kb.push_back(s.b), K.kt.push_back(s.t);
+  K.kdc = L.knot_thickness;
   K.contact = per([&](size_t i) { return L.contact_weight[i]; });
   K.keep = per([&](size_t i) { return contact_keep_mm(R.rest_clearance_mm[i]); });
+  K.squeeze = per([&](size_t i) { return L.seam_squeeze[i]; });
   std::vector<int32_t> entry_of(n);
   for (size_t k = 0; k < n; ++k) entry_of[order[k]] = int32_t(k);
   for (uint32_t v : L.margin_vertices) {
@@ -317,7 +331,7 @@ void pose_lid_kernel(const EyeLids& L, LidMethod method, const EyeDrive& drive, 
     if (blink > 0 && cb < ce) closure_stage(K, m, blink, cb, ce, x + (cb - b), y + (cb - b), z + (cb - b));
     to_head_frame(L.regions.frame, e - b, x, y, z);
     const size_t ke = std::min(e, K.contact_end);
-    if (contact > 0 && b < ke) contact_stage(K, L.eyeball, surface, float(contact), b, ke, x, y, z);
+    if (contact > 0 && b < ke) contact_stage(K, L.eyeball, surface, float(contact), blink, b, ke, x, y, z);
     const uint32_t* v = K.vertex.data() + b;
     for (size_t i = 0; i < e - b; ++i) pos[v[i]] = Vec3(x[i], y[i], z[i]);
   }
@@ -338,7 +352,7 @@ void contact_lid_kernel(const EyeLids& L, const EyeDrive& drive, double contact,
     const size_t e = std::min(K.contact_end, b + kChunk);
     const uint32_t* v = K.vertex.data() + b;
     for (size_t i = 0; i < e - b; ++i) x[i] = pos[v[i]].x(), y[i] = pos[v[i]].y(), z[i] = pos[v[i]].z();
-    contact_stage(K, L.eyeball, surface, float(contact), b, e, x, y, z);
+    contact_stage(K, L.eyeball, surface, float(contact), float(drive.blink), b, e, x, y, z);
     for (size_t i = 0; i < e - b; ++i) pos[v[i]] = Vec3(x[i], y[i], z[i]);
   }
 }

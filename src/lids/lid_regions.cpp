@@ -244,8 +244,11 @@ Result<std::array<LidRegions, 2>> build_lid_regions(const Head& head, const LidR
     R.rest_clearance_mm.push_back(clearance);
     R.on_upper.push_back(up_curve[owner].at(u));
     R.on_lower.push_back(lo_curve[owner].at(u));
+    // To the nearer visible edge (the one edge_share favours): a vertex of the
+    // lower visible edge can be nearer the upper boundary loop (ICT-FaceKit's
+    // medial curl toward the caruncle), and must not read as 1-3 mm off its edge.
     R.edge_distance_mm.push_back(eu[owner].empty() ? R.distance_mm.back()
-                                                   : (up ? eu[owner][v] : el[owner][v]));
+                                                   : std::min(eu[owner][v], el[owner][v]));
     const float ue = std::clamp((R.frame.to_local(mesh.positions[v]).x() - edge_x[owner][0]) /
                                     (edge_x[owner][1] - edge_x[owner][0]),
                                 0.f, 1.f);
