@@ -157,14 +157,42 @@ Result<EngineData> EngineData::build(const Head& head, LidMethod method) {
     }
     for (const auto& a : rig.attached) {
       if (a[0] >= rest.positions.size() || a[1] >= rest.positions.size()) continue;
+      // The rows the parts are bound to, once per eye: the boundary rows (the
+      // rig's binding) then the visible edge's rows (the lash line).
+      if (L.margin_rest_frame.empty()) {
+        const std::vector<uint32_t>* rows[4] = {&rig.upper_margin, &rig.lower_margin, &rig.visible_margin(true),
+                                                &rig.visible_margin(false)};
+        for (int r = 0; r < 4; ++r) {
+          L.attach_margin_vertices.insert(L.attach_margin_vertices.end(), rows[r]->begin(), rows[r]->end());
+          L.attach_row_end[size_t(r)] = L.attach_margin_vertices.size();
+        }
+        if (L.attach_margin_vertices.size() > EyeLids::kMaxMarginVertices)
+          return Error{std::string("rig, ") + side_name(Side(e)) + " eye: the margins have " +
+                       std::to_string(L.attach_margin_vertices.size()) + " vertices; at most " +
+                       std::to_string(EyeLids::kMaxMarginVertices) + " are supported"};
+        L.margin_rest_frame.resize(L.attach_margin_vertices.size());
+        margin_frames(rest.positions.data(), L.eyeball.centre, L.attach_margin_vertices, L.attach_row_end, nullptr,
+                      L.margin_rest_frame.data());
+      }
       // Root the attached vertex on the nearest point of its margin polyline, so
-      // neighbouring lashes follow the margin smoothly.
+      // neighbouring lashes follow the margin smoothly. Lashes root on the
+      // visible edge, the lash line they grow from, and turn with its frame:
+      // on a scan whose boundary loop runs on behind the lash line into the
+      // socket (ICT-FaceKit: 2.3 mm), that loop turns and slides otherwise
+      // than the visible lid (the globe contact pushes it where the cornea
+      // passes), and lashes rooted on it hung down in front of the sclera
+      // looking down. Canthal tissue stays bound to the boundary rows (it sits
+      // behind the lid, against the socket).
       const bool upper = std::find(rig.upper_margin.begin(), rig.upper_margin.end(), a[1]) != rig.upper_margin.end();
-      const auto& margin = upper ? rig.upper_margin : rig.lower_margin;
+      const bool canthal = std::binary_search(rig.canthal.begin(), rig.canthal.end(), a[0]);
+      const bool bound = std::find(upper ? rig.upper_margin.begin() : rig.lower_margin.begin(),
+                                   upper ? rig.upper_margin.end() : rig.lower_margin.end(), a[1]) !=
+                         (upper ? rig.upper_margin.end() : rig.lower_margin.end());
+      const auto& margin = canthal ? (upper ? rig.upper_margin : rig.lower_margin) : rig.visible_margin(upper);
       MarginLerp root{a[1], a[1], 0};
-      const size_t slot0 = upper ? 0 : rig.upper_margin.size();
+      const size_t slot0 = canthal ? (upper ? 0 : L.attach_row_end[0]) : L.attach_row_end[upper ? 1 : 2];
       std::array<uint16_t, 2> slot{uint16_t(slot0), uint16_t(slot0)};
-      if (std::find(margin.begin(), margin.end(), a[1]) != margin.end()) {
+      if (bound) {
         float best = std::numeric_limits<float>::infinity();
         const Vec3& p = rest.positions[a[0]];
         for (size_t k = 0; k + 1 < margin.size(); ++k) {
@@ -181,23 +209,11 @@ Result<EngineData> EngineData::build(const Head& head, LidMethod method) {
       const Vec3 offset = rest.positions[a[0]] - at;
       // Its offset in the interpolated rest frame: F⁻¹ · offset.
       Vec3 local = Vec3::Constant(std::numeric_limits<float>::quiet_NaN());  // NaN: translate only
-      if (L.margin_rest_frame.empty()) {
-        L.attach_margin_vertices = rig.upper_margin;
-        L.attach_margin_vertices.insert(L.attach_margin_vertices.end(), rig.lower_margin.begin(), rig.lower_margin.end());
-        if (L.attach_margin_vertices.size() > EyeLids::kMaxMarginVertices)
-          return Error{std::string("rig, ") + side_name(Side(e)) + " eye: the margins have " +
-                       std::to_string(L.attach_margin_vertices.size()) + " vertices; at most " +
-                       std::to_string(EyeLids::kMaxMarginVertices) + " are supported"};
-        L.margin_rest_frame.resize(L.attach_margin_vertices.size());
-        L.upper_slots = rig.upper_margin.size();
-        margin_frames(rest.positions.data(), L.eyeball.centre, L.attach_margin_vertices, L.upper_slots, nullptr,
-                      L.margin_rest_frame.data());
-      }
       Eigen::Matrix3f F;
       for (int c = 0; c < 3; ++c)
         F.col(c) = (1 - root.t) * L.margin_rest_frame[slot[0]][size_t(c)] + root.t * L.margin_rest_frame[slot[1]][size_t(c)];
       if (std::abs(F.determinant()) > 0.5f) local = F.inverse() * offset;
-      if (std::binary_search(rig.canthal.begin(), rig.canthal.end(), a[0])) {
+      if (canthal) {
         L.canthal_entry.push_back(uint32_t(L.attached.size()));
         L.canthal_depth.push_back((at - L.eyeball.centre).norm() - (rest.positions[a[0]] - L.eyeball.centre).norm());
       }
@@ -274,7 +290,7 @@ void move_attached(const EyeLids& L, Mesh& out) {
   Vec3* __restrict pos = out.positions.data();
   // The margin's frames now, once per eye (on the stack: no allocation).
   std::array<std::array<Vec3, 3>, EyeLids::kMaxMarginVertices> frames;
-  margin_frames(pos, L.eyeball.centre, L.attach_margin_vertices, L.upper_slots, L.margin_rest_frame.data(),
+  margin_frames(pos, L.eyeball.centre, L.attach_margin_vertices, L.attach_row_end, L.margin_rest_frame.data(),
                 frames.data());
   size_t k = 0;
   for (size_t j = 0; j < L.attached.size(); ++j) {
@@ -297,8 +313,8 @@ void move_attached(const EyeLids& L, Mesh& out) {
 
 void move_attached_reference(const EyeLids& L, const Mesh& rest, Mesh& out) {
   std::vector<std::array<Vec3, 3>> f0(L.attach_margin_vertices.size()), f1(L.attach_margin_vertices.size());
-  margin_frames(rest.positions.data(), L.eyeball.centre, L.attach_margin_vertices, L.upper_slots, nullptr, f0.data());
-  margin_frames(out.positions.data(), L.eyeball.centre, L.attach_margin_vertices, L.upper_slots, f0.data(), f1.data());
+  margin_frames(rest.positions.data(), L.eyeball.centre, L.attach_margin_vertices, L.attach_row_end, nullptr, f0.data());
+  margin_frames(out.positions.data(), L.eyeball.centre, L.attach_margin_vertices, L.attach_row_end, f0.data(), f1.data());
   for (size_t j = 0; j < L.attached.size(); ++j) {
     const uint32_t v = L.attached[j][0];
     const MarginLerp& r = L.attached_root[j];

@@ -123,13 +123,14 @@ struct EyeLids {
   // where that frame is degenerate (then it translates).
   std::vector<std::array<uint16_t, 2>> attached_slot;
   std::vector<Vec3> attached_local;
-  // The margin rows the attached parts are bound to, as the rig binds them:
-  // the upper then the lower boundary row (the closure's margin_vertices,
-  // below, are the visible edge, which may be another loop).
+  // The margin rows the attached parts are rooted on: the upper and the
+  // lower boundary row (canthal tissue, as the rig binds it), then the upper
+  // and the lower visible edge (lashes, on the lash line; on a head whose two
+  // loops coincide these repeat the boundary rows).
   std::vector<uint32_t> attach_margin_vertices;
   // The margin's local frame at each of those slots at rest (margin_frames).
   std::vector<std::array<Vec3, 3>> margin_rest_frame;
-  size_t upper_slots = 0;  // attach_margin_vertices[0, upper_slots) is the upper row
+  std::array<size_t, 4> attach_row_end{};  // where each of the four rows ends in attach_margin_vertices
   // Canthal tissue (rig.canthal): entries of `attached`, and each one's rest
   // depth below its root, |root − centre| − |vertex − centre| (mm).
   std::vector<uint32_t> canthal_entry;
@@ -260,11 +261,14 @@ void contact_lid_kernel(const EyeLids& lids, const EyeDrive& drive, double conta
 // vertex uses the frames interpolated by its root's t (frames of neighbouring
 // margin vertices differ by a few degrees, so the interpolation is orthonormal
 // to within a fraction of a per cent, and continuous along the margin).
-inline void margin_frames(const Vec3* pos, const Vec3& centre, const std::vector<uint32_t>& slots, size_t upper_slots,
-                          const std::array<Vec3, 3>* fallback, std::array<Vec3, 3>* frames) {
+inline void margin_frames(const Vec3* pos, const Vec3& centre, const std::vector<uint32_t>& slots,
+                          const std::array<size_t, 4>& row_end, const std::array<Vec3, 3>* fallback,
+                          std::array<Vec3, 3>* frames) {
   const size_t n = slots.size();
+  size_t row = 0;
   for (size_t k = 0; k < n; ++k) {
-    const size_t begin = k < upper_slots ? 0 : upper_slots, end = k < upper_slots ? upper_slots : n;
+    while (row + 1 < row_end.size() && k >= row_end[row]) ++row;
+    const size_t begin = row > 0 ? row_end[row - 1] : 0, end = row_end[row];
     const size_t prev = k > begin ? k - 1 : k, next = k + 1 < end ? k + 1 : k;
     const Vec3 T = pos[slots[next]] - pos[slots[prev]];
     const Vec3 r = pos[slots[k]] - centre;

@@ -13,7 +13,7 @@
 //   more than 0.1 mm nearer the centre than the vertex, where none was at rest.
 // - Lashes turn with their lid margin (eyelid-engine.md, per frame step 5):
 //   in a full blink each lash vertex keeps its distance from its root on the
-//   margin (within 2 % + 0.02 mm) and its angles with the margin's local
+//   visible margin (the lash line) (within 2 % + 0.02 mm) and its angles with the margin's local
 //   tangent (interpolated between the tangents at its vertices) and with the
 //   direction from the eye's centre to the root (within 4°: the engine
 //   interpolates the vertices' frames, this the tangent), while
@@ -235,7 +235,10 @@ TEST(LashesTurnWithTheLid, IctFullBlink) {
     for (const auto& [v, m] : eye.attached) {
       if (std::binary_search(eye.canthal.begin(), eye.canthal.end(), v)) continue;
       const bool upper = std::find(eye.upper_margin.begin(), eye.upper_margin.end(), m) != eye.upper_margin.end();
-      const auto& margin = upper ? eye.upper_margin : eye.lower_margin;
+      // Lashes grow from the lash line: their root is on the visible edge
+      // (EyeRig::visible_margin), not on the boundary loop the rig binds them
+      // to, which on ICT runs 2.3 mm behind it into the socket.
+      const auto& margin = eye.visible_margin(upper);
       // Its root: the nearest point of its margin polyline at rest.
       size_t seg = 0;
       float t = 0, best = 1e30f;
@@ -255,7 +258,9 @@ TEST(LashesTurnWithTheLid, IctFullBlink) {
         const Vec3 tb = P[margin[std::min(seg + 2, last)]] - P[margin[seg]];
         root = (1 - t) * A + t * B;
         tangent = ((1 - t) * ta + t * tb).normalized();
-        radial = (root - c).normalized();
+        // The direction from the eye's centre to the root, made orthogonal to
+        // the tangent (the frame eyelid-engine.md describes).
+        radial = ((root - c) - (root - c).dot(tangent) * tangent).normalized();
       };
       Vec3 r0, t0, n0, r1, t1, n1;
       frame(h->mesh.positions, r0, t0, n0);
@@ -286,3 +291,4 @@ TEST(LashesTurnWithTheLid, IctFullBlink) {
     EXPECT_GT(mid_turn / double(mid), 20.0) << side;
   }
 }
+
