@@ -111,8 +111,12 @@ void seam_squeeze_weights(EyeLids& lids) {
     const EyeLids::SlotLerp& su = lids.upper_slot[i];
     if (su.a >= lids.knot_thickness.size() || su.b >= lids.knot_thickness.size()) continue;
     const float dc = (1 - su.t) * lids.knot_thickness[su.a] + su.t * lids.knot_thickness[su.b];
-    const float w = std::max(0.f, lids.closure_weight[i]) * R.edge_share[i];
-    lids.seam_squeeze[i] = std::clamp(0.5f * dc * w, 0.f, std::max(0.f, R.rest_clearance_mm[i]));
+    // The upper lid (edge_share 1) gives up half the step, the lower lid (0)
+    // keeps half the step more (where the lower edge is the thicker one, the
+    // other way round); neither goes below the globe's surface.
+    const float w = std::max(0.f, lids.closure_weight[i]);
+    const float share = R.edge_share[i];
+    lids.seam_squeeze[i] = std::max(0.5f * dc * w * (1 - 2 * share), -std::max(0.f, R.rest_clearance_mm[i]));
   }
 }
 

@@ -144,7 +144,7 @@ Result<EngineData> EngineData::build(const Head& head, LidMethod method) {
       for (size_t j = 0; j < vis_up.size(); ++j) {
         const EyeLids::SlotLerp& k = L.knot_lower[j];
         if (k.a >= nm || k.b >= nm) continue;
-        L.knot_thickness[j] = std::max(0.f, clearance[j] - ((1 - k.t) * clearance[k.a] + k.t * clearance[k.b]));
+        L.knot_thickness[j] = clearance[j] - ((1 - k.t) * clearance[k.a] + k.t * clearance[k.b]);
       }
     }
     const Result<void> ok = set_up_lids(lid_method_traits(method), rest, rig, L);

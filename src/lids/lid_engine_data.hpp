@@ -151,16 +151,17 @@ struct EyeLids {
   // upper edge lies on it between its own vertices (blink_closure.cpp).
   std::vector<SlotLerp> knot_lower;
   // Per upper-edge slot: how much more the upper edge stands off the globe at
-  // rest than the lower edge at the same canthal coordinate (mm, >= 0). The
+  // rest than the lower edge at the same canthal coordinate (mm; negative
+  // where the lower edge is the thicker). The
   // closed seam lies that much farther off the eye's horizontal axis than the
   // lower edge, so the upper lid keeps its thickness where it meets the lower
   // one and the globe contact has nothing to push (pushing out along the ray
   // from the centre would shift the edge off the seam).
   std::vector<float> knot_thickness;
-  // Per region vertex: how much of its rest clearance the globe contact lets
-  // it give up at full closure (mm): the upper lid's skin is pressed by half
-  // the thickness step where it meets the lower lid (blink_closure.cpp), and
-  // never below the globe's surface.
+  // Per region vertex: how much the clearance the globe contact keeps changes
+  // at full closure (mm): the upper lid's skin gives up half the thickness
+  // step where it meets the lower lid (never below the globe's surface), the
+  // lower lid's keeps half the step more (blink_closure.cpp).
   std::vector<float> seam_squeeze;
   size_t closure_upper_slots = 0;
   static constexpr size_t kMaxMarginVertices = 1024;

@@ -38,11 +38,17 @@ void keep_lid_on_globe(const EyeLids& lids, const Vec3& gaze, double strength, d
     const float r = q.norm();
     if (r <= 1e-6f) continue;
     const Vec3 dir = q / r;
-    // In a blink the upper lid gives up seam_squeeze of it where it meets the
-    // lower lid (blink_closure.cpp).
+    // In a blink the clearance kept changes by seam_squeeze where the lids
+    // meet (blink_closure.cpp: the upper lid pressed, the lower lid lifted).
     const float target =
-        surface.radius_along(dir) + contact_keep_mm(R.rest_clearance_mm[i]) - float(blink) * lids.seam_squeeze[i];
-    if (r < target) out.positions[v] = eye.centre + (r + w * (target - r)) * dir;
+        surface.radius_along(dir) + contact_keep_mm(R.rest_clearance_mm[i]) + float(blink) * lids.seam_squeeze[i];
+    // A closing lid lies on the globe at its own thickness: in a blink, skin
+    // that stands off is drawn back in by blink · w (a thesis method's gaze
+    // stage moves its lids on straight lines, off the globe looking far up or
+    // down, up to 2.1 mm on ICT-FaceKit; a closed lid resting there is the
+    // bag). With the eyes open (blink 0) the contact only ever pushes out.
+    const float a = r < target ? w : w * float(blink);
+    if (a > 0) out.positions[v] = eye.centre + (r + a * (target - r)) * dir;
   }
 }
 

@@ -227,9 +227,13 @@ template <bool kMeasured>
   for (size_t i = 0; i < n; ++i) {
     const float w = strength * cw[i];
     const float r = rr[i];
-    const float target = radius[i] + keep[i] - blink * squeeze[i];
-    const bool push = w > 0 && r > 1e-6f && r < target;
-    const float nr = r + w * (target - r);
+    const float target = radius[i] + keep[i] + blink * squeeze[i];
+    // Pushed out where inside; in a blink also drawn in by blink · w where
+    // it stands off (keep_lid_on_globe). At blink 0 a vertex already clear
+    // is left exactly as it is.
+    const float a = r < target ? w : w * blink;
+    const bool push = w > 0 && r > 1e-6f && a > 0;
+    const float nr = r + a * (target - r);
     x[i] = push ? cx + nr * ux[i] : x[i];
     y[i] = push ? cy + nr * uy[i] : y[i];
     z[i] = push ? cz + nr * uz[i] : z[i];
