@@ -60,8 +60,8 @@ TEST(LidsOnScannedHead, ThesisCalibrationClearanceAndBlinkHoldOnIct) {
     for (int pitch = -30; pitch <= 30; pitch += 10)
       EXPECT_LE(measure(*e, state_of(0, pitch, 1)).aperture_mm, 0.3) << lid_method_name(m) << " pitch " << pitch;
     // The lashes follow the lid margin: at a full blink looking up each lash
-    // vertex turns rigidly about its root on the margin with the margin's local
-    // frame (issue #17; canthal_and_lashes_test.cpp checks the turn), so it
+    // vertex turns rigidly about its root on the margin (the visible edge, the
+    // lash line) with the margin's local frame (issue #17; canthal_and_lashes_test.cpp checks the turn), so it
     // stays as far from its margin vertex as it rests, within the spread of
     // that vertex's neighbours' motion (it is rooted on the nearest point of the
     // margin polyline) and 2 %, while the upper margin travels about 10 mm.
@@ -70,11 +70,20 @@ TEST(LidsOnScannedHead, ThesisCalibrationClearanceAndBlinkHoldOnIct) {
       double worst = 0, margin_travel = 0;
       auto moved = [&](uint32_t v) { return Vec3(out.positions[v] - h->mesh.positions[v]); };
       for (const EyeRig& eye : h->rig.eyes)
-        for (auto [v, root] : eye.attached) {
+        for (auto [v, bound] : eye.attached) {
           if (std::binary_search(eye.canthal.begin(), eye.canthal.end(), v)) continue;  // canthal tissue: below
+          // Lashes root on the lash line (the visible edge): its vertex
+          // nearest the lash at rest stands for the margin vertex.
+          const bool upper = std::find(eye.upper_margin.begin(), eye.upper_margin.end(), bound) != eye.upper_margin.end();
+          const std::vector<uint32_t>& row = eye.visible_margin(upper);
+          uint32_t root = row.front();
+          for (uint32_t r : row)
+            if ((h->mesh.positions[r] - h->mesh.positions[v]).squaredNorm() <
+                (h->mesh.positions[root] - h->mesh.positions[v]).squaredNorm())
+              root = r;
           const Vec3 dr = moved(root);
           float spread = 0;
-          for (const auto* margin : {&eye.upper_margin, &eye.lower_margin})
+          for (const auto* margin : {&row})
             for (size_t k = 0; k < margin->size(); ++k) {
               if ((*margin)[k] != root) continue;
               for (size_t n : {k - 1, k + 1})

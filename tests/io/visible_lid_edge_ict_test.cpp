@@ -96,10 +96,16 @@ TEST(VisibleLidEdgeIct, FullBlinkClosesTheVisibleEdgesIntoASeam) {
         const std::string where = std::string(lid_method_name(method)) + " yaw " + std::to_string(yaw) + " pitch " +
                                   std::to_string(pitch) + " eye " + std::to_string(k);
         EXPECT_GE(m.gap_samples, 21) << where;
-        EXPECT_LE(m.gap_max_mm, 0.8) << where;
-        EXPECT_GE(m.gap_min_mm, -0.8) << where;
-        EXPECT_LE(m.overhang_mm, 2.5) << where;
-        if (method == LidMethod::palpebra) EXPECT_LE(m.standoff_mm, 1.0) << where;
+        // Issue #17's targets: no upper-lid skin more than 0.5 mm below the
+        // seam, the closed lid no more than 1.0 mm off the globe beyond its
+        // rest thickness (met for every method: at most 0.17 and 0.53 mm), the
+        // gap within 0.3 mm either way (met but for the first sample from the
+        // medial canthus, where the upper edge's one segment spans the lower
+        // edge's curl toward the caruncle: up to 0.39 mm, so 0.4 here).
+        EXPECT_LE(m.gap_max_mm, 0.4) << where;
+        EXPECT_GE(m.gap_min_mm, -0.3) << where;
+        EXPECT_LE(m.overhang_mm, 0.5) << where;
+        EXPECT_LE(m.standoff_mm, 1.0) << where;
       }
     }
   }

@@ -86,12 +86,13 @@ TEST(SeamMeasurement, UpperEdgeMovedBelowTheLowerGivesANegativeGapAndAnOverhang)
 
 // Anatomy (Doane 1980; issue #17's targets): a full blink closes the visible
 // edges into a seam at primary gaze, yaw ±20° and pitch −30° … +25°, for every
-// method: the gap ≤ 0.3 mm either way at every sample (met: at most 0.19 mm).
-// The targets of no upper-lid skin more than 0.5 mm below the seam and the lid
-// skin ≤ 1.0 mm off the globe beyond its rest thickness are not met by every
-// method on this head (measured: overhang up to 0.73 mm, eye-muscle at −30°,
-// the front of the lid just above the margin; standoff up to 1.28 mm,
-// eye-muscle at −30°): the bounds below are those values with a little room,
+// method: the gap ≤ 0.3 mm either way at every sample (met: at most 0.16 mm),
+// and the lid skin ≤ 1.0 mm off the globe beyond its rest thickness (met:
+// at most 0.95 mm, eye-muscle at −30°, since a closing lid lies on the globe
+// at its own thickness; 1.28 mm before). The target of no upper-lid skin more
+// than 0.5 mm below the seam is not met by every method on this head
+// (measured: overhang up to 0.73 mm, eye-muscle at −30°, the front of the lid
+// just above the margin): the bound below is that value with a little room,
 // so a change that brings back the bag (overhang of millimetres) fails.
 TEST(SeamMeasurement, FullBlinkIsASeamOnTheBuiltinHeadForEveryMethod) {
   Mesh out = test_head().mesh;
@@ -107,6 +108,6 @@ TEST(SeamMeasurement, FullBlinkIsASeamOnTheBuiltinHeadForEveryMethod) {
         EXPECT_LE(m.gap_max_mm, 0.3) << where;
         EXPECT_GE(m.gap_min_mm, -0.3) << where;
         EXPECT_LE(m.overhang_mm, 0.8) << where;
-        EXPECT_LE(m.standoff_mm, 1.4) << where;
+        EXPECT_LE(m.standoff_mm, 1.0) << where;
       }
 }
