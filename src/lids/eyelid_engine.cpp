@@ -216,6 +216,11 @@ Result<EngineData> EngineData::build(const Head& head, LidMethod method) {
       if (canthal) {
         L.canthal_entry.push_back(uint32_t(L.attached.size()));
         L.canthal_depth.push_back((at - L.eyeball.centre).norm() - (rest.positions[a[0]] - L.eyeball.centre).norm());
+        const EyeballSurface globe0 = eyeball_surface(L.eyeball, L.eyeball.primary_direction.normalized());
+        const Vec3 q0 = rest.positions[a[0]] - L.eyeball.centre;
+        const float r0 = q0.norm();
+        L.canthal_clearance.push_back(r0 > 0 ? r0 - globe0.radius_along(q0 / r0) + kContactMm
+                                             : std::numeric_limits<float>::infinity());
       }
       L.attached.push_back(a);
       L.attached_root.push_back(root);
@@ -246,7 +251,7 @@ void EngineData::pose_eye(const Head& head, int e, const EyeDrive& drive, Mesh& 
     pose_lid_kernel(L, method, drive, contact, out);
     reset_expression_skin(expression.eyes[size_t(e)], head.mesh, out);
   }
-  move_attached(L, out);
+  move_attached(L, drive.surface, out);
 }
 
 void EngineData::pose_eye_reference(const Head& head, int e, const EyeDrive& drive, Mesh& out) const {
@@ -263,17 +268,22 @@ void EngineData::pose_eye_reference(const Head& head, int e, const EyeDrive& dri
   else reset_expression_skin(expression.eyes[size_t(e)], rest, out);
   const double contact = lid_method_traits(method).contact_strength(drive.blink);
   if (contact > 0) keep_lid_on_globe(L, drive.gaze, contact, drive.blink, out);
-  move_attached_reference(L, rest, out);
+  move_attached_reference(L, drive.surface, rest, out);
 }
 
 namespace {
 // Canthal tissue no farther from the eye's centre c than its root now is,
 // less its rest depth below it.
-void keep_behind_skin(const EyeLids& L, size_t k, const Vec3& root, Vec3& p) {
+// And no farther off the globe (turned with the eye) than it rests: the
+// tear line and occlusion meshes lie on the globe in the open fissure; turned
+// with their root's frame as the lid closes over them they swung out through
+// the closed lid skin.
+void keep_behind_skin(const EyeLids& L, const EyeballSurface& globe, size_t k, const Vec3& root, Vec3& p) {
   const Vec3& c = L.eyeball.centre;
-  const float limit = (root - c).norm() - L.canthal_depth[k];
+  float limit = (root - c).norm() - L.canthal_depth[k];
   const Vec3 q = p - c;
   const float r = q.norm();
+  if (r > 0) limit = std::min(limit, globe.radius_along(q / r) + L.canthal_clearance[k]);
   if (r > limit && r > 0 && limit > 0) p = c + (limit / r) * q;
 }
 }  // namespace
@@ -285,7 +295,7 @@ void keep_behind_skin(const EyeLids& L, size_t k, const Vec3& root, Vec3& p) {
 // margin, so its points' nearest margin points nearly coincide), and the
 // frame varies smoothly along the margin (interpolated tangents), so a strip
 // turns without twisting.
-void move_attached(const EyeLids& L, Mesh& out) {
+void move_attached(const EyeLids& L, const EyeballSurface& globe, Mesh& out) {
   if (L.attached.empty()) return;
   Vec3* __restrict pos = out.positions.data();
   // The margin's frames now, once per eye (on the stack: no allocation).
@@ -306,12 +316,12 @@ void move_attached(const EyeLids& L, Mesh& out) {
       p = root + (1 - r.t) * (local.x() * fa[0] + local.y() * fa[1] + local.z() * fa[2]) +
           r.t * (local.x() * fb[0] + local.y() * fb[1] + local.z() * fb[2]);
     }
-    if (k < L.canthal_entry.size() && L.canthal_entry[k] == j) keep_behind_skin(L, k++, root, p);
+    if (k < L.canthal_entry.size() && L.canthal_entry[k] == j) keep_behind_skin(L, globe, k++, root, p);
     pos[L.attached[j][0]] = p;
   }
 }
 
-void move_attached_reference(const EyeLids& L, const Mesh& rest, Mesh& out) {
+void move_attached_reference(const EyeLids& L, const EyeballSurface& globe, const Mesh& rest, Mesh& out) {
   std::vector<std::array<Vec3, 3>> f0(L.attach_margin_vertices.size()), f1(L.attach_margin_vertices.size());
   margin_frames(rest.positions.data(), L.eyeball.centre, L.attach_margin_vertices, L.attach_row_end, nullptr, f0.data());
   margin_frames(out.positions.data(), L.eyeball.centre, L.attach_margin_vertices, L.attach_row_end, f0.data(), f1.data());
@@ -329,7 +339,7 @@ void move_attached_reference(const EyeLids& L, const Mesh& rest, Mesh& out) {
     }
     if (std::abs(F0.determinant()) > 0.5f) p = root1 + F1 * (F0.inverse() * d);
     const auto it = std::lower_bound(L.canthal_entry.begin(), L.canthal_entry.end(), uint32_t(j));
-    if (it != L.canthal_entry.end() && *it == j) keep_behind_skin(L, size_t(it - L.canthal_entry.begin()), root1, p);
+    if (it != L.canthal_entry.end() && *it == j) keep_behind_skin(L, globe, size_t(it - L.canthal_entry.begin()), root1, p);
     out.positions[v] = p;
   }
 }

@@ -135,6 +135,9 @@ struct EyeLids {
   // depth below its root, |root − centre| − |vertex − centre| (mm).
   std::vector<uint32_t> canthal_entry;
   std::vector<float> canthal_depth;
+  // And each one's rest clearance over the globe (+ kContactMm): it stands no
+  // farther off the turned globe than that (move_attached).
+  std::vector<float> canthal_clearance;
   // Margins for the closure stage: upper margin vertices then lower (each sorted
   // medial -> lateral), and per region vertex where its canthal coordinate falls
   // on each margin, as slots into margin_vertices.
@@ -293,7 +296,7 @@ inline void margin_frames(const Vec3* pos, const Vec3& centre, const std::vector
 // its root now is, less its rest depth below it. move_attached_reference
 // computes the same from the rest mesh (the reference the fused pass is tested
 // against).
-void move_attached(const EyeLids& lids, Mesh& out);
-void move_attached_reference(const EyeLids& lids, const Mesh& rest, Mesh& out);
+void move_attached(const EyeLids& lids, const EyeballSurface& globe, Mesh& out);
+void move_attached_reference(const EyeLids& lids, const EyeballSurface& globe, const Mesh& rest, Mesh& out);
 
 }  // namespace palpebra::detail
