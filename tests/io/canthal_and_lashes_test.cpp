@@ -8,7 +8,7 @@
 //   bound vertex stands no farther from the eye's centre than its margin root
 //   does, less its rest depth below it (the contract the engine keeps). How
 //   many vertices, bound or socket, end up in front of the lid skin is
-//   measured and printed, not asserted (NOT MET yet, see the test): along the
+//   measured and printed, how far is bounded (NOT MET yet, see the test): along the
 //   ray from the eye's centre through the vertex, a face skin triangle hit
 //   more than 0.1 mm nearer the centre than the vertex, where none was at rest.
 // - Lashes turn with their lid margin (eyelid-engine.md, per frame step 5):
@@ -179,9 +179,14 @@ TEST(CanthalTissue, IctCanthalTissueStaysBehindTheLidSkin) {
                     lid_method_name(m), side_name(Side(side)), pitch, blink, new_n, tissue.size(), new_bound, bound,
                     rest_n, worst, worst_v);
         // NOT MET: tear-line and socket vertices do end up in front of the
-        // closed upper lid (up to 3.2 mm in a full blink, every method), where
-        // the shared closure brings the upper lid down past the lower one (the
-        // closed-seam work of issue #17); printed until that lands.
+        // lid skin (the count is printed). Anatomy: the tear line and the
+        // occlusion meshes lie on the globe in the open fissure and stay on it
+        // as the lids close over them, so none stands farther off the turned
+        // globe than it rests (move_attached): since that limit the farthest
+        // is 1.49 mm in a full blink (every method; 2.64-2.73 mm before),
+        // 1.72 mm closed 35° down (2.35), 2.03 mm open 35° down
+        // (waters-linear; 4.67 before). Bound: 2.1 mm.
+        EXPECT_LE(worst, 2.1f) << lid_method_name(m) << " side " << side << " pitch " << pitch << " blink " << blink;
         // What the engine keeps: no bound vertex farther out than its root,
         // less its rest depth below it (move_attached).
         const Vec3 c = eye.eyeball.centre;
