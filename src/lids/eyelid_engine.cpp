@@ -64,6 +64,7 @@ void keep_only_moving(EyeLids& L) {
   keep_entries(L.nasal_reach, keep);
   keep_entries(L.nasal_taper, keep);
   keep_entries(L.contact_weight, keep);
+  keep_entries(L.seam_squeeze, keep);
   keep_entries(L.upper_slot, keep);
   keep_entries(L.lower_slot, keep);
 }
@@ -126,8 +127,29 @@ Result<EngineData> EngineData::build(const Head& head, LidMethod method) {
       L.upper_slot[i] = {slot_of(R.edge_upper[i].a, true), slot_of(R.edge_upper[i].b, true), R.edge_upper[i].t};
       L.lower_slot[i] = {slot_of(R.edge_lower[i].a, false), slot_of(R.edge_lower[i].b, false), R.edge_lower[i].t};
     }
+    L.closure_upper_slots = vis_up.size();
+    L.knot_lower.assign(vis_up.size(), EyeLids::SlotLerp{uint16_t(vis_up.size()), uint16_t(vis_up.size()), 0.f});
+    for (size_t j = 0; j < vis_up.size(); ++j) {
+      const auto it = std::lower_bound(R.vertices.begin(), R.vertices.end(), vis_up[j]);
+      if (it != R.vertices.end() && *it == vis_up[j]) L.knot_lower[j] = L.lower_slot[size_t(it - R.vertices.begin())];
+    }
+    {
+      std::vector<float> clearance(nm, 0.f);
+      for (size_t j = 0; j < nm; ++j) {
+        const auto it = std::lower_bound(R.vertices.begin(), R.vertices.end(), L.margin_vertices[j]);
+        if (it != R.vertices.end() && *it == L.margin_vertices[j])
+          clearance[j] = R.rest_clearance_mm[size_t(it - R.vertices.begin())];
+      }
+      L.knot_thickness.assign(vis_up.size(), 0.f);
+      for (size_t j = 0; j < vis_up.size(); ++j) {
+        const EyeLids::SlotLerp& k = L.knot_lower[j];
+        if (k.a >= nm || k.b >= nm) continue;
+        L.knot_thickness[j] = clearance[j] - ((1 - k.t) * clearance[k.a] + k.t * clearance[k.b]);
+      }
+    }
     const Result<void> ok = set_up_lids(lid_method_traits(method), rest, rig, L);
     if (!ok) return Error{std::string(side_name(Side(e))) + " eye: " + ok.error().message};
+    seam_squeeze_weights(L);
     L.contact_weight.resize(R.vertices.size());
     for (size_t i = 0; i < R.vertices.size(); ++i) {
       const float c0 = R.rest_clearance_mm[i];
@@ -135,14 +157,42 @@ Result<EngineData> EngineData::build(const Head& head, LidMethod method) {
     }
     for (const auto& a : rig.attached) {
       if (a[0] >= rest.positions.size() || a[1] >= rest.positions.size()) continue;
+      // The rows the parts are bound to, once per eye: the boundary rows (the
+      // rig's binding) then the visible edge's rows (the lash line).
+      if (L.margin_rest_frame.empty()) {
+        const std::vector<uint32_t>* rows[4] = {&rig.upper_margin, &rig.lower_margin, &rig.visible_margin(true),
+                                                &rig.visible_margin(false)};
+        for (int r = 0; r < 4; ++r) {
+          L.attach_margin_vertices.insert(L.attach_margin_vertices.end(), rows[r]->begin(), rows[r]->end());
+          L.attach_row_end[size_t(r)] = L.attach_margin_vertices.size();
+        }
+        if (L.attach_margin_vertices.size() > EyeLids::kMaxMarginVertices)
+          return Error{std::string("rig, ") + side_name(Side(e)) + " eye: the margins have " +
+                       std::to_string(L.attach_margin_vertices.size()) + " vertices; at most " +
+                       std::to_string(EyeLids::kMaxMarginVertices) + " are supported"};
+        L.margin_rest_frame.resize(L.attach_margin_vertices.size());
+        margin_frames(rest.positions.data(), L.eyeball.centre, L.attach_margin_vertices, L.attach_row_end, nullptr,
+                      L.margin_rest_frame.data());
+      }
       // Root the attached vertex on the nearest point of its margin polyline, so
-      // neighbouring lashes follow the margin smoothly.
+      // neighbouring lashes follow the margin smoothly. Lashes root on the
+      // visible edge, the lash line they grow from, and turn with its frame:
+      // on a scan whose boundary loop runs on behind the lash line into the
+      // socket (ICT-FaceKit: 2.3 mm), that loop turns and slides otherwise
+      // than the visible lid (the globe contact pushes it where the cornea
+      // passes), and lashes rooted on it hung down in front of the sclera
+      // looking down. Canthal tissue stays bound to the boundary rows (it sits
+      // behind the lid, against the socket).
       const bool upper = std::find(rig.upper_margin.begin(), rig.upper_margin.end(), a[1]) != rig.upper_margin.end();
-      const auto& margin = upper ? rig.upper_margin : rig.lower_margin;
+      const bool canthal = std::binary_search(rig.canthal.begin(), rig.canthal.end(), a[0]);
+      const bool bound = std::find(upper ? rig.upper_margin.begin() : rig.lower_margin.begin(),
+                                   upper ? rig.upper_margin.end() : rig.lower_margin.end(), a[1]) !=
+                         (upper ? rig.upper_margin.end() : rig.lower_margin.end());
+      const auto& margin = canthal ? (upper ? rig.upper_margin : rig.lower_margin) : rig.visible_margin(upper);
       MarginLerp root{a[1], a[1], 0};
-      const size_t slot0 = upper ? 0 : rig.upper_margin.size();
+      const size_t slot0 = canthal ? (upper ? 0 : L.attach_row_end[0]) : L.attach_row_end[upper ? 1 : 2];
       std::array<uint16_t, 2> slot{uint16_t(slot0), uint16_t(slot0)};
-      if (std::find(margin.begin(), margin.end(), a[1]) != margin.end()) {
+      if (bound) {
         float best = std::numeric_limits<float>::infinity();
         const Vec3& p = rest.positions[a[0]];
         for (size_t k = 0; k + 1 < margin.size(); ++k) {
@@ -159,25 +209,18 @@ Result<EngineData> EngineData::build(const Head& head, LidMethod method) {
       const Vec3 offset = rest.positions[a[0]] - at;
       // Its offset in the interpolated rest frame: F⁻¹ · offset.
       Vec3 local = Vec3::Constant(std::numeric_limits<float>::quiet_NaN());  // NaN: translate only
-      if (L.margin_rest_frame.empty()) {
-        L.attach_margin_vertices = rig.upper_margin;
-        L.attach_margin_vertices.insert(L.attach_margin_vertices.end(), rig.lower_margin.begin(), rig.lower_margin.end());
-        if (L.attach_margin_vertices.size() > EyeLids::kMaxMarginVertices)
-          return Error{std::string("rig, ") + side_name(Side(e)) + " eye: the margins have " +
-                       std::to_string(L.attach_margin_vertices.size()) + " vertices; at most " +
-                       std::to_string(EyeLids::kMaxMarginVertices) + " are supported"};
-        L.margin_rest_frame.resize(L.attach_margin_vertices.size());
-        L.upper_slots = rig.upper_margin.size();
-        margin_frames(rest.positions.data(), L.eyeball.centre, L.attach_margin_vertices, L.upper_slots, nullptr,
-                      L.margin_rest_frame.data());
-      }
       Eigen::Matrix3f F;
       for (int c = 0; c < 3; ++c)
         F.col(c) = (1 - root.t) * L.margin_rest_frame[slot[0]][size_t(c)] + root.t * L.margin_rest_frame[slot[1]][size_t(c)];
       if (std::abs(F.determinant()) > 0.5f) local = F.inverse() * offset;
-      if (std::binary_search(rig.canthal.begin(), rig.canthal.end(), a[0])) {
+      if (canthal) {
         L.canthal_entry.push_back(uint32_t(L.attached.size()));
         L.canthal_depth.push_back((at - L.eyeball.centre).norm() - (rest.positions[a[0]] - L.eyeball.centre).norm());
+        const EyeballSurface globe0 = eyeball_surface(L.eyeball, L.eyeball.primary_direction.normalized());
+        const Vec3 q0 = rest.positions[a[0]] - L.eyeball.centre;
+        const float r0 = q0.norm();
+        L.canthal_clearance.push_back(r0 > 0 ? r0 - globe0.radius_along(q0 / r0) + kContactMm
+                                             : std::numeric_limits<float>::infinity());
       }
       L.attached.push_back(a);
       L.attached_root.push_back(root);
@@ -208,7 +251,7 @@ void EngineData::pose_eye(const Head& head, int e, const EyeDrive& drive, Mesh& 
     pose_lid_kernel(L, method, drive, contact, out);
     reset_expression_skin(expression.eyes[size_t(e)], head.mesh, out);
   }
-  move_attached(L, out);
+  move_attached(L, drive.surface, out);
 }
 
 void EngineData::pose_eye_reference(const Head& head, int e, const EyeDrive& drive, Mesh& out) const {
@@ -224,18 +267,23 @@ void EngineData::pose_eye_reference(const Head& head, int e, const EyeDrive& dri
   if (drive.skin) apply_expression_skin(expression.eyes[size_t(e)], *drive.skin, rest, out);
   else reset_expression_skin(expression.eyes[size_t(e)], rest, out);
   const double contact = lid_method_traits(method).contact_strength(drive.blink);
-  if (contact > 0) keep_lid_on_globe(L, drive.gaze, contact, out);
-  move_attached_reference(L, rest, out);
+  if (contact > 0) keep_lid_on_globe(L, drive.gaze, contact, drive.blink, out);
+  move_attached_reference(L, drive.surface, rest, out);
 }
 
 namespace {
 // Canthal tissue no farther from the eye's centre c than its root now is,
 // less its rest depth below it.
-void keep_behind_skin(const EyeLids& L, size_t k, const Vec3& root, Vec3& p) {
+// And no farther off the globe (turned with the eye) than it rests: the
+// tear line and occlusion meshes lie on the globe in the open fissure; turned
+// with their root's frame as the lid closes over them they swung out through
+// the closed lid skin.
+void keep_behind_skin(const EyeLids& L, const EyeballSurface& globe, size_t k, const Vec3& root, Vec3& p) {
   const Vec3& c = L.eyeball.centre;
-  const float limit = (root - c).norm() - L.canthal_depth[k];
+  float limit = (root - c).norm() - L.canthal_depth[k];
   const Vec3 q = p - c;
   const float r = q.norm();
+  if (r > 0) limit = std::min(limit, globe.radius_along(q / r) + L.canthal_clearance[k]);
   if (r > limit && r > 0 && limit > 0) p = c + (limit / r) * q;
 }
 }  // namespace
@@ -247,12 +295,12 @@ void keep_behind_skin(const EyeLids& L, size_t k, const Vec3& root, Vec3& p) {
 // margin, so its points' nearest margin points nearly coincide), and the
 // frame varies smoothly along the margin (interpolated tangents), so a strip
 // turns without twisting.
-void move_attached(const EyeLids& L, Mesh& out) {
+void move_attached(const EyeLids& L, const EyeballSurface& globe, Mesh& out) {
   if (L.attached.empty()) return;
   Vec3* __restrict pos = out.positions.data();
   // The margin's frames now, once per eye (on the stack: no allocation).
   std::array<std::array<Vec3, 3>, EyeLids::kMaxMarginVertices> frames;
-  margin_frames(pos, L.eyeball.centre, L.attach_margin_vertices, L.upper_slots, L.margin_rest_frame.data(),
+  margin_frames(pos, L.eyeball.centre, L.attach_margin_vertices, L.attach_row_end, L.margin_rest_frame.data(),
                 frames.data());
   size_t k = 0;
   for (size_t j = 0; j < L.attached.size(); ++j) {
@@ -268,15 +316,15 @@ void move_attached(const EyeLids& L, Mesh& out) {
       p = root + (1 - r.t) * (local.x() * fa[0] + local.y() * fa[1] + local.z() * fa[2]) +
           r.t * (local.x() * fb[0] + local.y() * fb[1] + local.z() * fb[2]);
     }
-    if (k < L.canthal_entry.size() && L.canthal_entry[k] == j) keep_behind_skin(L, k++, root, p);
+    if (k < L.canthal_entry.size() && L.canthal_entry[k] == j) keep_behind_skin(L, globe, k++, root, p);
     pos[L.attached[j][0]] = p;
   }
 }
 
-void move_attached_reference(const EyeLids& L, const Mesh& rest, Mesh& out) {
+void move_attached_reference(const EyeLids& L, const EyeballSurface& globe, const Mesh& rest, Mesh& out) {
   std::vector<std::array<Vec3, 3>> f0(L.attach_margin_vertices.size()), f1(L.attach_margin_vertices.size());
-  margin_frames(rest.positions.data(), L.eyeball.centre, L.attach_margin_vertices, L.upper_slots, nullptr, f0.data());
-  margin_frames(out.positions.data(), L.eyeball.centre, L.attach_margin_vertices, L.upper_slots, f0.data(), f1.data());
+  margin_frames(rest.positions.data(), L.eyeball.centre, L.attach_margin_vertices, L.attach_row_end, nullptr, f0.data());
+  margin_frames(out.positions.data(), L.eyeball.centre, L.attach_margin_vertices, L.attach_row_end, f0.data(), f1.data());
   for (size_t j = 0; j < L.attached.size(); ++j) {
     const uint32_t v = L.attached[j][0];
     const MarginLerp& r = L.attached_root[j];
@@ -291,7 +339,7 @@ void move_attached_reference(const EyeLids& L, const Mesh& rest, Mesh& out) {
     }
     if (std::abs(F0.determinant()) > 0.5f) p = root1 + F1 * (F0.inverse() * d);
     const auto it = std::lower_bound(L.canthal_entry.begin(), L.canthal_entry.end(), uint32_t(j));
-    if (it != L.canthal_entry.end() && *it == j) keep_behind_skin(L, size_t(it - L.canthal_entry.begin()), root1, p);
+    if (it != L.canthal_entry.end() && *it == j) keep_behind_skin(L, globe, size_t(it - L.canthal_entry.begin()), root1, p);
     out.positions[v] = p;
   }
 }

@@ -86,8 +86,11 @@ struct LidKernelData {
   std::vector<float> closure, nasal, closure_share;  // closure_share: the visible edges' upper_share (edge_share)
   std::vector<int32_t> ua, ub, la, lb;
   std::vector<float> ut, lt;
+  // EyeLids::knot_lower as arrays (slots into the margin arrays).
+  std::vector<int32_t> ka, kb;
+  std::vector<float> kt, kdc;  // kdc: EyeLids::knot_thickness
   // Contact: weight and the clearance to keep.
-  std::vector<float> contact, keep;
+  std::vector<float> contact, keep, squeeze;  // squeeze: EyeLids::seam_squeeze
   // Per margin slot (EyeLids::margin_vertices): its entry here, or -1 for a
   // margin vertex no stage moves, and then its rest position (eye frame).
   std::vector<int32_t> margin_entry;
@@ -120,17 +123,21 @@ struct EyeLids {
   // where that frame is degenerate (then it translates).
   std::vector<std::array<uint16_t, 2>> attached_slot;
   std::vector<Vec3> attached_local;
-  // The margin rows the attached parts are bound to, as the rig binds them:
-  // the upper then the lower boundary row (the closure's margin_vertices,
-  // below, are the visible edge, which may be another loop).
+  // The margin rows the attached parts are rooted on: the upper and the
+  // lower boundary row (canthal tissue, as the rig binds it), then the upper
+  // and the lower visible edge (lashes, on the lash line; on a head whose two
+  // loops coincide these repeat the boundary rows).
   std::vector<uint32_t> attach_margin_vertices;
   // The margin's local frame at each of those slots at rest (margin_frames).
   std::vector<std::array<Vec3, 3>> margin_rest_frame;
-  size_t upper_slots = 0;  // attach_margin_vertices[0, upper_slots) is the upper row
+  std::array<size_t, 4> attach_row_end{};  // where each of the four rows ends in attach_margin_vertices
   // Canthal tissue (rig.canthal): entries of `attached`, and each one's rest
   // depth below its root, |root − centre| − |vertex − centre| (mm).
   std::vector<uint32_t> canthal_entry;
   std::vector<float> canthal_depth;
+  // And each one's rest clearance over the globe (+ kContactMm): it stands no
+  // farther off the turned globe than that (move_attached).
+  std::vector<float> canthal_clearance;
   // Margins for the closure stage: upper margin vertices then lower (each sorted
   // medial -> lateral), and per region vertex where its canthal coordinate falls
   // on each margin, as slots into margin_vertices.
@@ -140,6 +147,26 @@ struct EyeLids {
     float t = 0;
   };
   std::vector<SlotLerp> upper_slot, lower_slot;
+  // Per upper-edge slot j (margin_vertices[0, closure_upper_slots)): where its
+  // canthal coordinate falls on the lower edge. The seam the closure makes is
+  // the lower edge sampled at the upper edge's vertices (the coarser row on a
+  // scan) and interpolated between them as the upper edge is, so the closed
+  // upper edge lies on it between its own vertices (blink_closure.cpp).
+  std::vector<SlotLerp> knot_lower;
+  // Per upper-edge slot: how much more the upper edge stands off the globe at
+  // rest than the lower edge at the same canthal coordinate (mm; negative
+  // where the lower edge is the thicker). The
+  // closed seam lies that much farther off the eye's horizontal axis than the
+  // lower edge, so the upper lid keeps its thickness where it meets the lower
+  // one and the globe contact has nothing to push (pushing out along the ray
+  // from the centre would shift the edge off the seam).
+  std::vector<float> knot_thickness;
+  // Per region vertex: how much the clearance the globe contact keeps changes
+  // at full closure (mm): the upper lid's skin gives up half the thickness
+  // step where it meets the lower lid (never below the globe's surface), the
+  // lower lid's keeps half the step more (blink_closure.cpp).
+  std::vector<float> seam_squeeze;
+  size_t closure_upper_slots = 0;
   static constexpr size_t kMaxMarginVertices = 1024;
   // The muscles placed (for muscle methods and reports).
   LinearMuscle upper_linear, lower_linear;
@@ -212,13 +239,15 @@ void deform_static(const EyeLids& lids, const Mesh& rest, Mesh& out);
 // Closure weights: geodesic (palpebra, eyeball-only) or the orbicularis
 // sphincter's field (muscle methods).
 void closure_weights_geodesic(EyeLids& lids);
+// EyeLids::seam_squeeze, from the closure weights and knot_thickness.
+void seam_squeeze_weights(EyeLids& lids);
 Result<void> closure_weights_sphincter(const Mesh& rest, const EyeRig& rig, EyeLids& lids);
 // Rotates the lids shut on arcs about the eye's horizontal axis by `blink`.
 void apply_blink_closure(const EyeLids& lids, double blink, Mesh& out);
 // Pushes lid skin out along the ray from the eye's centre so it keeps at least
 // its rest clearance over the current globe (cornea turned to `gaze`), scaled by
 // `strength` in [0, 1].
-void keep_lid_on_globe(const EyeLids& lids, const Vec3& gaze, double strength, Mesh& out);
+void keep_lid_on_globe(const EyeLids& lids, const Vec3& gaze, double strength, double blink, Mesh& out);
 
 // The fused pass (lid_pose_kernel.cpp): the method's gaze stage, blink closure
 // and globe contact (with `contact` strength) of every region vertex in one
@@ -236,11 +265,14 @@ void contact_lid_kernel(const EyeLids& lids, const EyeDrive& drive, double conta
 // vertex uses the frames interpolated by its root's t (frames of neighbouring
 // margin vertices differ by a few degrees, so the interpolation is orthonormal
 // to within a fraction of a per cent, and continuous along the margin).
-inline void margin_frames(const Vec3* pos, const Vec3& centre, const std::vector<uint32_t>& slots, size_t upper_slots,
-                          const std::array<Vec3, 3>* fallback, std::array<Vec3, 3>* frames) {
+inline void margin_frames(const Vec3* pos, const Vec3& centre, const std::vector<uint32_t>& slots,
+                          const std::array<size_t, 4>& row_end, const std::array<Vec3, 3>* fallback,
+                          std::array<Vec3, 3>* frames) {
   const size_t n = slots.size();
+  size_t row = 0;
   for (size_t k = 0; k < n; ++k) {
-    const size_t begin = k < upper_slots ? 0 : upper_slots, end = k < upper_slots ? upper_slots : n;
+    while (row + 1 < row_end.size() && k >= row_end[row]) ++row;
+    const size_t begin = row > 0 ? row_end[row - 1] : 0, end = row_end[row];
     const size_t prev = k > begin ? k - 1 : k, next = k + 1 < end ? k + 1 : k;
     const Vec3 T = pos[slots[next]] - pos[slots[prev]];
     const Vec3 r = pos[slots[k]] - centre;
@@ -264,7 +296,7 @@ inline void margin_frames(const Vec3* pos, const Vec3& centre, const std::vector
 // its root now is, less its rest depth below it. move_attached_reference
 // computes the same from the rest mesh (the reference the fused pass is tested
 // against).
-void move_attached(const EyeLids& lids, Mesh& out);
-void move_attached_reference(const EyeLids& lids, const Mesh& rest, Mesh& out);
+void move_attached(const EyeLids& lids, const EyeballSurface& globe, Mesh& out);
+void move_attached_reference(const EyeLids& lids, const EyeballSurface& globe, const Mesh& rest, Mesh& out);
 
 }  // namespace palpebra::detail

@@ -26,7 +26,7 @@
 
 namespace palpebra::detail {
 
-void keep_lid_on_globe(const EyeLids& lids, const Vec3& gaze, double strength, Mesh& out) {
+void keep_lid_on_globe(const EyeLids& lids, const Vec3& gaze, double strength, double blink, Mesh& out) {
   const LidRegions& R = lids.regions;
   const Eyeball& eye = lids.eyeball;
   const EyeballSurface surface = eyeball_surface(eye, gaze);  // per-eye constants, once per frame
@@ -38,8 +38,17 @@ void keep_lid_on_globe(const EyeLids& lids, const Vec3& gaze, double strength, M
     const float r = q.norm();
     if (r <= 1e-6f) continue;
     const Vec3 dir = q / r;
-    const float target = surface.radius_along(dir) + contact_keep_mm(R.rest_clearance_mm[i]);
-    if (r < target) out.positions[v] = eye.centre + (r + w * (target - r)) * dir;
+    // In a blink the clearance kept changes by seam_squeeze where the lids
+    // meet (blink_closure.cpp: the upper lid pressed, the lower lid lifted).
+    const float target =
+        surface.radius_along(dir) + contact_keep_mm(R.rest_clearance_mm[i]) + float(blink) * lids.seam_squeeze[i];
+    // A closing lid lies on the globe at its own thickness: in a blink, skin
+    // that stands off is drawn back in by blink · w (a thesis method's gaze
+    // stage moves its lids on straight lines, off the globe looking far up or
+    // down, up to 2.1 mm on ICT-FaceKit; a closed lid resting there is the
+    // bag). With the eyes open (blink 0) the contact only ever pushes out.
+    const float a = r < target ? w : w * float(blink);
+    if (a > 0) out.positions[v] = eye.centre + (r + a * (target - r)) * dir;
   }
 }
 

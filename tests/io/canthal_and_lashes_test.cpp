@@ -8,12 +8,12 @@
 //   bound vertex stands no farther from the eye's centre than its margin root
 //   does, less its rest depth below it (the contract the engine keeps). How
 //   many vertices, bound or socket, end up in front of the lid skin is
-//   measured and printed, not asserted (NOT MET yet, see the test): along the
+//   measured and printed, how far is bounded (NOT MET yet, see the test): along the
 //   ray from the eye's centre through the vertex, a face skin triangle hit
 //   more than 0.1 mm nearer the centre than the vertex, where none was at rest.
 // - Lashes turn with their lid margin (eyelid-engine.md, per frame step 5):
 //   in a full blink each lash vertex keeps its distance from its root on the
-//   margin (within 2 % + 0.02 mm) and its angles with the margin's local
+//   visible margin (the lash line) (within 2 % + 0.02 mm) and its angles with the margin's local
 //   tangent (interpolated between the tangents at its vertices) and with the
 //   direction from the eye's centre to the root (within 4°: the engine
 //   interpolates the vertices' frames, this the tangent), while
@@ -179,9 +179,14 @@ TEST(CanthalTissue, IctCanthalTissueStaysBehindTheLidSkin) {
                     lid_method_name(m), side_name(Side(side)), pitch, blink, new_n, tissue.size(), new_bound, bound,
                     rest_n, worst, worst_v);
         // NOT MET: tear-line and socket vertices do end up in front of the
-        // closed upper lid (up to 3.2 mm in a full blink, every method), where
-        // the shared closure brings the upper lid down past the lower one (the
-        // closed-seam work of issue #17); printed until that lands.
+        // lid skin (the count is printed). Anatomy: the tear line and the
+        // occlusion meshes lie on the globe in the open fissure and stay on it
+        // as the lids close over them, so none stands farther off the turned
+        // globe than it rests (move_attached): since that limit the farthest
+        // is 1.49 mm in a full blink (every method; 2.64-2.73 mm before),
+        // 1.72 mm closed 35° down (2.35), 2.03 mm open 35° down
+        // (waters-linear; 4.67 before). Bound: 2.1 mm.
+        EXPECT_LE(worst, 2.1f) << lid_method_name(m) << " side " << side << " pitch " << pitch << " blink " << blink;
         // What the engine keeps: no bound vertex farther out than its root,
         // less its rest depth below it (move_attached).
         const Vec3 c = eye.eyeball.centre;
@@ -235,7 +240,10 @@ TEST(LashesTurnWithTheLid, IctFullBlink) {
     for (const auto& [v, m] : eye.attached) {
       if (std::binary_search(eye.canthal.begin(), eye.canthal.end(), v)) continue;
       const bool upper = std::find(eye.upper_margin.begin(), eye.upper_margin.end(), m) != eye.upper_margin.end();
-      const auto& margin = upper ? eye.upper_margin : eye.lower_margin;
+      // Lashes grow from the lash line: their root is on the visible edge
+      // (EyeRig::visible_margin), not on the boundary loop the rig binds them
+      // to, which on ICT runs 2.3 mm behind it into the socket.
+      const auto& margin = eye.visible_margin(upper);
       // Its root: the nearest point of its margin polyline at rest.
       size_t seg = 0;
       float t = 0, best = 1e30f;
@@ -255,7 +263,9 @@ TEST(LashesTurnWithTheLid, IctFullBlink) {
         const Vec3 tb = P[margin[std::min(seg + 2, last)]] - P[margin[seg]];
         root = (1 - t) * A + t * B;
         tangent = ((1 - t) * ta + t * tb).normalized();
-        radial = (root - c).normalized();
+        // The direction from the eye's centre to the root, made orthogonal to
+        // the tangent (the frame eyelid-engine.md describes).
+        radial = ((root - c) - (root - c).dot(tangent) * tangent).normalized();
       };
       Vec3 r0, t0, n0, r1, t1, n1;
       frame(h->mesh.positions, r0, t0, n0);
@@ -286,3 +296,4 @@ TEST(LashesTurnWithTheLid, IctFullBlink) {
     EXPECT_GT(mid_turn / double(mid), 20.0) << side;
   }
 }
+
