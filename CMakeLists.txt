@@ -19,9 +19,11 @@ include(cmake/palpebra_warnings.cmake)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
-# --- core library: pure computation (geometry, eyes, head, muscles, lids, behaviour)
+# --- core library: pure computation (geometry, eyes, head, auto_rig, builtin_head, muscles, lids, expressions,
+# behaviour, evaluation, dataset)
 file(GLOB PALPEBRA_CORE_SOURCES CONFIGURE_DEPENDS
-  src/geometry/*.cpp src/eyes/*.cpp src/head/*.cpp src/muscles/*.cpp src/lids/*.cpp src/behaviour/*.cpp
+  src/geometry/*.cpp src/eyes/*.cpp src/head/*.cpp src/auto_rig/*.cpp src/builtin_head/*.cpp src/muscles/*.cpp
+  src/lids/*.cpp src/behaviour/*.cpp
   src/expressions/*.cpp src/evaluation/*.cpp src/dataset/*.cpp)
 add_library(palpebra ${PALPEBRA_CORE_SOURCES})
 add_library(palpebra::palpebra ALIAS palpebra)

@@ -8,8 +8,8 @@
 #include <thread>
 
 #include "palpebra/eyes/eye_pose.hpp"
-#include "palpebra/head/auto_rig.hpp"
-#include "palpebra/head/builtin_head.hpp"
+#include "palpebra/auto_rig/auto_rig.hpp"
+#include "palpebra/builtin_head/builtin_head.hpp"
 #include "palpebra/io/mesh_file.hpp"
 #include "palpebra/io/scanned_head.hpp"
 

@@ -6,7 +6,7 @@
 
 #include "bench_cases.hpp"
 #include "palpebra/geometry/mesh.hpp"
-#include "palpebra/head/builtin_head.hpp"
+#include "palpebra/builtin_head/builtin_head.hpp"
 #include "palpebra/lids/eyelid_engine.hpp"
 
 using namespace palpebra;

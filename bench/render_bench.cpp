@@ -9,7 +9,7 @@
 #include "palpebra/lids/eyelid_engine.hpp"
 #include "palpebra/render/frame_upload.hpp"
 #include "palpebra/render/renderer.hpp"
-#include "palpebra/head/builtin_head.hpp"
+#include "palpebra/builtin_head/builtin_head.hpp"
 
 using namespace palpebra;
 using namespace palpebra::render;

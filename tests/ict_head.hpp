@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <memory>
 
-#include "palpebra/head/auto_rig.hpp"
+#include "palpebra/auto_rig/auto_rig.hpp"
 #include "palpebra/head/head_rig.hpp"
 #include "palpebra/io/mesh_file.hpp"
 

@@ -23,7 +23,7 @@
 #include "bench_cases.hpp"
 #include "bench_timer.hpp"
 #include "commands.hpp"
-#include "palpebra/head/auto_rig.hpp"
+#include "palpebra/auto_rig/auto_rig.hpp"
 #include "palpebra/io/atomic_file.hpp"
 #include "palpebra/io/mesh_file.hpp"
 #include "palpebra/render/frame_upload.hpp"

@@ -4,7 +4,7 @@
 
 #include "commands.hpp"
 #include "head_source.hpp"
-#include "palpebra/head/eyeball_detection.hpp"
+#include "palpebra/auto_rig/eyeball_detection.hpp"
 
 namespace palpebra::cli {
 

@@ -6,7 +6,7 @@
 
 #include "commands.hpp"
 #include "head_source.hpp"
-#include "palpebra/head/auto_rig.hpp"
+#include "palpebra/auto_rig/auto_rig.hpp"
 #include "palpebra/io/atomic_file.hpp"
 #include "palpebra/io/rig_file.hpp"
 #include "palpebra/lids/eyelid_engine.hpp"
@@ -94,7 +94,7 @@ std::string summary(const HeadOptions& h, const Mesh& mesh, const HeadRig& rig, 
   for (int i = 0; i < 2; ++i) {
     const EyeRig& e = rig.eyes[i];
     const RigReport::Eye& re = r.eyes[i];
-    // Confidences: RigReport (palpebra/head/auto_rig.hpp) says how each is made.
+    // Confidences: RigReport (palpebra/auto_rig/auto_rig.hpp) says how each is made.
     char buf[768];
     std::snprintf(buf, sizeof buf,
                   "%-5s eye: centre (%.2f, %.2f, %.2f) mm, radius %.2f mm, %zu vertices, sphere RMS %.3f mm, "

@@ -2,8 +2,8 @@
 // file, with a saved or automatic rig.
 #include "palpebra/io/head_source.hpp"
 
-#include "palpebra/head/auto_rig.hpp"
-#include "palpebra/head/builtin_head.hpp"
+#include "palpebra/auto_rig/auto_rig.hpp"
+#include "palpebra/builtin_head/builtin_head.hpp"
 #include "palpebra/io/mesh_file.hpp"
 #include "palpebra/io/rig_file.hpp"
 #include "palpebra/io/scanned_head.hpp"

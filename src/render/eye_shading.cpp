@@ -5,7 +5,7 @@
 #include <cmath>
 #include <vector>
 
-#include "palpebra/head/iris_aperture.hpp"
+#include "palpebra/auto_rig/iris_aperture.hpp"
 
 namespace palpebra::render {
 namespace {

@@ -10,7 +10,7 @@
 
 #include "cli_support.hpp"
 #include "short_mode.hpp"
-#include "palpebra/head/builtin_head.hpp"
+#include "palpebra/builtin_head/builtin_head.hpp"
 #include "palpebra/io/mesh_file.hpp"
 #include "palpebra/io/rig_file.hpp"
 

@@ -13,7 +13,7 @@
 #include "palpebra/evaluation/saccade_measurement.hpp"
 #include "palpebra/evaluation/scan_fit.hpp"
 #include "palpebra/evaluation/vertex_error.hpp"
-#include "palpebra/head/builtin_head.hpp"
+#include "palpebra/builtin_head/builtin_head.hpp"
 
 using namespace palpebra;
 

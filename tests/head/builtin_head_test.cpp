@@ -1,4 +1,4 @@
-// The built-in head (palpebra/head/builtin_head.hpp): every anatomical size the
+// The built-in head (palpebra/builtin_head/builtin_head.hpp): every anatomical size the
 // generator promises (physiology.md), measured on the generated mesh, and the
 // mesh contracts (parts, UVs, winding, manifold skin, mirror symmetry,
 // determinism).
@@ -18,7 +18,7 @@
 
 #include "palpebra/geometry/sphere_fit.hpp"
 #include "palpebra/geometry/topology.hpp"
-#include "palpebra/head/builtin_head.hpp"
+#include "palpebra/builtin_head/builtin_head.hpp"
 
 namespace palpebra {
 namespace {

@@ -1,4 +1,4 @@
-// Eyeball detection (palpebra/head/eyeball_detection.hpp) on synthetic heads:
+// Eyeball detection (palpebra/auto_rig/eyeball_detection.hpp) on synthetic heads:
 // globes are whole near-spherical components, nested shells merge into one
 // globe, strips in front of the globe (tear film) stay out, left is +X.
 #include <gtest/gtest.h>
@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "palpebra/geometry/sphere_fit.hpp"
-#include "palpebra/head/eyeball_detection.hpp"
+#include "palpebra/auto_rig/eyeball_detection.hpp"
 
 namespace palpebra {
 namespace {

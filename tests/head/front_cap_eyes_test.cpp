@@ -14,8 +14,8 @@
 #include <set>
 #include <string>
 
-#include "palpebra/head/auto_rig.hpp"
-#include "palpebra/head/builtin_head.hpp"
+#include "palpebra/auto_rig/auto_rig.hpp"
+#include "palpebra/builtin_head/builtin_head.hpp"
 #include "palpebra/lids/eyelid_engine.hpp"
 #include "palpebra/lids/lid_measurements.hpp"
 

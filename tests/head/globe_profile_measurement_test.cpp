@@ -1,5 +1,5 @@
 // Measuring a globe's radial profile from its mesh
-// (palpebra/head/globe_profile_measurement.hpp): on the built-in head, whose
+// (palpebra/auto_rig/globe_profile_measurement.hpp): on the built-in head, whose
 // globe is exactly the sclera sphere joined with the corneal cap, the measured
 // profile reproduces that model within the mesh's tessellation error; on a
 // globe that is not axisymmetric the profile contains the whole shell.
@@ -8,9 +8,9 @@
 #include <cmath>
 
 #include "palpebra/eyes/listing.hpp"
-#include "palpebra/head/auto_rig.hpp"
-#include "palpebra/head/builtin_head.hpp"
-#include "palpebra/head/globe_profile_measurement.hpp"
+#include "palpebra/auto_rig/auto_rig.hpp"
+#include "palpebra/builtin_head/builtin_head.hpp"
+#include "palpebra/auto_rig/globe_profile_measurement.hpp"
 
 namespace palpebra {
 namespace {

@@ -9,8 +9,8 @@
 #include <set>
 
 #include "palpebra/geometry/topology.hpp"
-#include "palpebra/head/auto_rig.hpp"
-#include "palpebra/head/builtin_head.hpp"
+#include "palpebra/auto_rig/auto_rig.hpp"
+#include "palpebra/builtin_head/builtin_head.hpp"
 
 using namespace palpebra;
 

@@ -10,8 +10,8 @@
 
 #include "ict_head.hpp"
 #include "io_test_support.hpp"
-#include "palpebra/head/auto_rig.hpp"
-#include "palpebra/head/builtin_head.hpp"
+#include "palpebra/auto_rig/auto_rig.hpp"
+#include "palpebra/builtin_head/builtin_head.hpp"
 
 using namespace palpebra;
 

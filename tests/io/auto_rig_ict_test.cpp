@@ -6,7 +6,7 @@
 #include <filesystem>
 
 #include "palpebra/geometry/sphere_fit.hpp"
-#include "palpebra/head/auto_rig.hpp"
+#include "palpebra/auto_rig/auto_rig.hpp"
 #include "io_test_support.hpp"
 #include "palpebra/io/mesh_file.hpp"
 

@@ -8,8 +8,8 @@
 #include <filesystem>
 #include <set>
 
-#include "palpebra/head/auto_rig.hpp"
-#include "palpebra/head/builtin_head.hpp"
+#include "palpebra/auto_rig/auto_rig.hpp"
+#include "palpebra/builtin_head/builtin_head.hpp"
 #include "ict_head.hpp"
 #include "io_test_support.hpp"
 #include "palpebra/io/mesh_file.hpp"

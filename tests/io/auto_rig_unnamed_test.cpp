@@ -12,10 +12,10 @@
 #include <set>
 
 #include "ict_head.hpp"
-#include "palpebra/head/auto_rig.hpp"
-#include "palpebra/head/builtin_head.hpp"
-#include "palpebra/head/eyeball_detection.hpp"
-#include "palpebra/head/part_classification.hpp"
+#include "palpebra/auto_rig/auto_rig.hpp"
+#include "palpebra/builtin_head/builtin_head.hpp"
+#include "palpebra/auto_rig/eyeball_detection.hpp"
+#include "palpebra/auto_rig/part_classification.hpp"
 
 using namespace palpebra;
 

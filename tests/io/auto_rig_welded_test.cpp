@@ -7,8 +7,8 @@
 #include <filesystem>
 
 #include "ict_head.hpp"
-#include "palpebra/head/auto_rig.hpp"
-#include "palpebra/head/builtin_head.hpp"
+#include "palpebra/auto_rig/auto_rig.hpp"
+#include "palpebra/builtin_head/builtin_head.hpp"
 
 using namespace palpebra;
 

@@ -27,8 +27,8 @@
 #include <filesystem>
 
 #include "ict_head.hpp"
-#include "palpebra/head/eyeball_detection.hpp"
-#include "palpebra/head/part_classification.hpp"
+#include "palpebra/auto_rig/eyeball_detection.hpp"
+#include "palpebra/auto_rig/part_classification.hpp"
 #include "palpebra/lids/eyelid_engine.hpp"
 
 using namespace palpebra;

@@ -7,7 +7,7 @@
 #include <filesystem>
 
 #include "io_test_support.hpp"
-#include "palpebra/head/builtin_head.hpp"
+#include "palpebra/builtin_head/builtin_head.hpp"
 #include "palpebra/io/head_source.hpp"
 #include "palpebra/io/mesh_file.hpp"
 #include "palpebra/io/rig_file.hpp"

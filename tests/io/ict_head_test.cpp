@@ -9,7 +9,7 @@
 #include <cstdio>
 
 #include "palpebra/geometry/sphere_fit.hpp"
-#include "palpebra/head/eyeball_detection.hpp"
+#include "palpebra/auto_rig/eyeball_detection.hpp"
 #include "palpebra/io/mesh_file.hpp"
 
 namespace palpebra {

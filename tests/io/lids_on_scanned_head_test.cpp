@@ -17,7 +17,7 @@
 
 #include "ict_head.hpp"
 
-#include "palpebra/head/builtin_head.hpp"
+#include "palpebra/builtin_head/builtin_head.hpp"
 #include "palpebra/lids/eyelid_engine.hpp"
 #include "palpebra/lids/lid_regions.hpp"
 #include "palpebra/lids/lid_measurements.hpp"

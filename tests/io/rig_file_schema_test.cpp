@@ -15,8 +15,8 @@
 
 #include "ict_head.hpp"
 #include "json_schema_check.hpp"
-#include "palpebra/head/auto_rig.hpp"
-#include "palpebra/head/builtin_head.hpp"
+#include "palpebra/auto_rig/auto_rig.hpp"
+#include "palpebra/builtin_head/builtin_head.hpp"
 #include "palpebra/io/rig_file.hpp"
 
 using namespace palpebra;

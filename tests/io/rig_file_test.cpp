@@ -13,8 +13,8 @@
 #include <nlohmann/json.hpp>
 
 #include "io_test_support.hpp"
-#include "palpebra/head/auto_rig.hpp"
-#include "palpebra/head/builtin_head.hpp"
+#include "palpebra/auto_rig/auto_rig.hpp"
+#include "palpebra/builtin_head/builtin_head.hpp"
 #include "palpebra/io/rig_file.hpp"
 #include "palpebra/lids/eyelid_engine.hpp"
 

@@ -2,7 +2,7 @@
 // the synthetic eye region (tests of details that need a known geometry).
 #pragma once
 
-#include "palpebra/head/builtin_head.hpp"
+#include "palpebra/builtin_head/builtin_head.hpp"
 #include "synthetic_eye.hpp"
 
 namespace palpebra::test {

@@ -16,7 +16,7 @@
 #include <utility>
 
 #include "palpebra/expressions/emotion.hpp"
-#include "palpebra/head/builtin_head.hpp"
+#include "palpebra/builtin_head/builtin_head.hpp"
 #include "palpebra/lids/eyelid_engine.hpp"
 #include "palpebra/render/mask_label.hpp"
 #include "render_checks.hpp"

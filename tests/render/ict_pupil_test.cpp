@@ -15,8 +15,8 @@
 #include <filesystem>
 
 #include "palpebra/eyes/eye_pose.hpp"
-#include "palpebra/head/auto_rig.hpp"
-#include "palpebra/head/iris_aperture.hpp"
+#include "palpebra/auto_rig/auto_rig.hpp"
+#include "palpebra/auto_rig/iris_aperture.hpp"
 #include "palpebra/io/mesh_file.hpp"
 #include "palpebra/render/camera.hpp"
 #include "palpebra/render/mask_label.hpp"

@@ -2,7 +2,7 @@
 // not from constants: the lid methods against the staring eyeball-only baseline.
 #include <gtest/gtest.h>
 
-#include "palpebra/head/builtin_head.hpp"
+#include "palpebra/builtin_head/builtin_head.hpp"
 #include "palpebra/lids/eyelid_engine.hpp"
 #include "render_checks.hpp"
 

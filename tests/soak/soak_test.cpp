@@ -28,7 +28,7 @@
 #include "palpebra/behaviour/random.hpp"
 #include "palpebra/expressions/emotion.hpp"
 #include "palpebra/geometry/vec.hpp"
-#include "palpebra/head/builtin_head.hpp"
+#include "palpebra/builtin_head/builtin_head.hpp"
 #include "palpebra/lids/eyelid_engine.hpp"
 #include "short_mode.hpp"
 

@@ -3,7 +3,7 @@
 // (ICT-FaceKit, palpebra/io/scanned_head.hpp, found as data_dir.hpp says),
 // "builtin", the procedural head, or a mesh file (OBJ / glTF, in the given
 // units), rigged by a rig file from `palpebra rig` or, without one,
-// automatically (palpebra/head/auto_rig.hpp).
+// automatically (palpebra/auto_rig/auto_rig.hpp).
 #pragma once
 
 #include <string>
@@ -19,7 +19,7 @@ struct HeadSource {
   std::string rig;               // a rig file from `palpebra rig --out`; empty: rig on the fly
 };
 
-// True for "builtin", the procedural head (palpebra/head/builtin_head.hpp).
+// True for "builtin", the procedural head (palpebra/builtin_head/builtin_head.hpp).
 bool is_builtin_head(const std::string& head);
 // True for "default", the shipped scanned head.
 bool is_default_head(const std::string& head);

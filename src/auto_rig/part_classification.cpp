@@ -1,5 +1,5 @@
-// Part classification by geometry (see palpebra/head/part_classification.hpp).
-#include "palpebra/head/part_classification.hpp"
+// Part classification by geometry (see palpebra/auto_rig/part_classification.hpp).
+#include "palpebra/auto_rig/part_classification.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 #include <sstream>
 
 #include "palpebra/geometry/topology.hpp"
-#include "palpebra/head/eyeball_detection.hpp"
+#include "palpebra/auto_rig/eyeball_detection.hpp"
 
 namespace palpebra {
 

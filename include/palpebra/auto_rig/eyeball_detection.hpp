@@ -1,4 +1,4 @@
-// palpebra/head/eyeball_detection.hpp: find the two eyeballs of a head mesh.
+// palpebra/auto_rig/eyeball_detection.hpp: find the two eyeballs of a head mesh.
 //
 // An eyeball is found as one or more connected components of the mesh:
 //   shell     a component that is a near-whole sphere: sphere fit with RMS residual

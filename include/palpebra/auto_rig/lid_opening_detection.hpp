@@ -1,4 +1,4 @@
-// palpebra/head/lid_opening_detection.hpp: find each eye's lid margins on a mesh.
+// palpebra/auto_rig/lid_opening_detection.hpp: find each eye's lid margins on a mesh.
 //
 // The lid opening is the skin's boundary loop around an eye: the loop whose
 // vertices lie nearest the globe, in front of its centre. When the lids carry an

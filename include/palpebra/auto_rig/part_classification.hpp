@@ -1,4 +1,4 @@
-// palpebra/head/part_classification.hpp: which piece of a head mesh is what, by geometry.
+// palpebra/auto_rig/part_classification.hpp: which piece of a head mesh is what, by geometry.
 //
 // Names say what a part is when the file has them (part_kind_from_name). A head
 // whose parts give no skin (no part of kind skin: unnamed, or named generically
@@ -52,7 +52,7 @@ bool has_named_skin(const Mesh& mesh);
 Mesh classify_parts_by_geometry(const Mesh& mesh, const std::array<Eyeball, 2>& eyes,
                                 std::vector<std::string>* notes = nullptr, bool attachments_only = false);
 
-// Eye sockets, once the lid openings are known (src/head/eye_socket_classification.cpp):
+// Eye sockets, once the lid openings are known (src/auto_rig/eye_socket_classification.cpp):
 // the skin (kind skin or lid_margin) that each eye's margin loop cuts off from
 // the rest of the face, lying within 12 mm beyond the globe, gets part
 // kEyeSocketPartName, kind canthal: the socket lining of a head whose skin

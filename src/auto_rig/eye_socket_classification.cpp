@@ -1,12 +1,12 @@
 // Eye sockets: the skin behind the lid opening (see
-// palpebra/head/part_classification.hpp, classify_eye_sockets).
+// palpebra/auto_rig/part_classification.hpp, classify_eye_sockets).
 #include <algorithm>
 #include <cstdint>
 #include <limits>
 #include <unordered_map>
 #include <unordered_set>
 
-#include "palpebra/head/part_classification.hpp"
+#include "palpebra/auto_rig/part_classification.hpp"
 
 namespace palpebra {
 

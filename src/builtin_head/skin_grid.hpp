@@ -1,4 +1,4 @@
-// src/head/skin_grid.hpp: the coarse skin of the head's left half (internal).
+// src/builtin_head/skin_grid.hpp: the coarse skin of the head's left half (internal).
 //
 // A grid over directions from a head centre (polar angle θ from +Y, azimuth φ
 // from +Z toward +X, φ in [0, π]: the left half), each vertex on the outermost

@@ -4,7 +4,7 @@
 // Built for the head's left half (+X) and mirrored (x -> −x, triangle winding
 // reversed), so the two eyes are exact mirror images; vertices on the
 // mid-sagittal plane are shared by both halves.
-#include "palpebra/head/builtin_head.hpp"
+#include "palpebra/builtin_head/builtin_head.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-// palpebra/head/globe_profile_measurement.hpp: measure a scanned globe's shape.
+// palpebra/auto_rig/globe_profile_measurement.hpp: measure a scanned globe's shape.
 //
 // The eyeball's surface as seen from its centre: rays from eye.centre at each
 // GlobeProfile sample's angle θ from eye.optical_axis, 48 azimuths around it,

@@ -1,6 +1,6 @@
 // A globe's radial profile by ray casting from its centre (see
-// palpebra/head/globe_profile_measurement.hpp).
-#include "palpebra/head/globe_profile_measurement.hpp"
+// palpebra/auto_rig/globe_profile_measurement.hpp).
+#include "palpebra/auto_rig/globe_profile_measurement.hpp"
 
 #include <algorithm>
 #include <cmath>

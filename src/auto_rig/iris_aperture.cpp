@@ -1,6 +1,6 @@
 // The iris's axis and pupil aperture from its front surface (see
-// palpebra/head/iris_aperture.hpp).
-#include "palpebra/head/iris_aperture.hpp"
+// palpebra/auto_rig/iris_aperture.hpp).
+#include "palpebra/auto_rig/iris_aperture.hpp"
 
 #include <algorithm>
 #include <array>

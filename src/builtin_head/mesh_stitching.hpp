@@ -1,4 +1,4 @@
-// src/head/mesh_stitching.hpp: joining rings of vertices with triangles (internal).
+// src/builtin_head/mesh_stitching.hpp: joining rings of vertices with triangles (internal).
 //
 // A ring is a closed polyline of vertex indices. All functions emit triangles
 // counter-clockwise seen from outside, given rings ordered as documented.

@@ -1,4 +1,4 @@
-// src/head/head_surface.hpp: the shape of the built-in head's skin (internal).
+// src/builtin_head/head_surface.hpp: the shape of the built-in head's skin (internal).
 //
 // The skin outside the eye regions is the zero set of a smooth field built from
 // ellipsoids and rounded cones joined by smooth minimum (cranium, face mass, jaw,

@@ -1,5 +1,5 @@
 // Automatic rigging: eyeballs, lid openings, attached parts.
-#include "palpebra/head/auto_rig.hpp"
+#include "palpebra/auto_rig/auto_rig.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,11 +8,11 @@
 
 #include "palpebra/geometry/sphere_fit.hpp"
 #include "palpebra/geometry/topology.hpp"
-#include "palpebra/head/eyeball_detection.hpp"
-#include "palpebra/head/globe_profile_measurement.hpp"
-#include "palpebra/head/iris_aperture.hpp"
-#include "palpebra/head/lid_opening_detection.hpp"
-#include "palpebra/head/part_classification.hpp"
+#include "palpebra/auto_rig/eyeball_detection.hpp"
+#include "palpebra/auto_rig/globe_profile_measurement.hpp"
+#include "palpebra/auto_rig/iris_aperture.hpp"
+#include "palpebra/auto_rig/lid_opening_detection.hpp"
+#include "palpebra/auto_rig/part_classification.hpp"
 
 namespace palpebra {
 

@@ -1,4 +1,4 @@
-// palpebra/head/builtin_head.hpp: the embedded default head, generated procedurally.
+// palpebra/builtin_head/builtin_head.hpp: the embedded default head, generated procedurally.
 //
 // A whole, neutral, stylised human head in millimetres (head frame: +Y up, the
 // face looks along +Z, +X is the head's own left; the origin is midway between

@@ -1,4 +1,4 @@
-// palpebra/head/auto_rig.hpp: rig any head mesh with separate eyeballs.
+// palpebra/auto_rig/auto_rig.hpp: rig any head mesh with separate eyeballs.
 //
 // Finds the eyeballs (separate near-spherical parts, nested shells merged) and
 // measures each one's surface (a GlobeProfile about its centre of rotation and

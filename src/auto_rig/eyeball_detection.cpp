@@ -1,6 +1,6 @@
 // Eyeball detection: near-whole spherical components, grouped into globes.
-// See palpebra/head/eyeball_detection.hpp for the rules and their thresholds.
-#include "palpebra/head/eyeball_detection.hpp"
+// See palpebra/auto_rig/eyeball_detection.hpp for the rules and their thresholds.
+#include "palpebra/auto_rig/eyeball_detection.hpp"
 
 #include <algorithm>
 #include <array>

@@ -1,4 +1,4 @@
-// src/head/eyeball_mesh.hpp: the meshes of one globe (internal).
+// src/builtin_head/eyeball_mesh.hpp: the meshes of one globe (internal).
 #pragma once
 
 #include "palpebra/eyes/eyeball.hpp"

@@ -1,4 +1,4 @@
-// src/head/eye_region_patch.hpp: the fine skin patch around one lid opening (internal).
+// src/builtin_head/eye_region_patch.hpp: the fine skin patch around one lid opening (internal).
 //
 // Concentric rings of a constant count of spokes around the palpebral fissure.
 // From the patch's open inner boundary outward the rings are:

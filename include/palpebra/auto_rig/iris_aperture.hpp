@@ -1,4 +1,4 @@
-// palpebra/head/iris_aperture.hpp: where a scan's whole-globe iris points, and its pupil.
+// palpebra/auto_rig/iris_aperture.hpp: where a scan's whole-globe iris points, and its pupil.
 //
 // For an iris that is a whole inner globe (the iris-kind triangles wrap around
 // the eye's centre: the mean unit direction to their vertices is shorter than

@@ -1,5 +1,5 @@
 // Lid opening detection: the skin boundary loop around each eye, split at the canthi.
-#include "palpebra/head/lid_opening_detection.hpp"
+#include "palpebra/auto_rig/lid_opening_detection.hpp"
 
 #include <algorithm>
 #include <array>
