@@ -85,6 +85,36 @@ void render_frame(RenderCase& rc, long long frame) {
   if (img.pixels.empty()) std::fprintf(stderr, "palpebra bench: render returned no pixels\n");
 }
 
+// The viewer's own per-frame work at fast quality (the figure
+// render.viewer_fps_1280x720): pose, upload, draw the face camera into a
+// 1280x720 framebuffer and wait for it (glFinish), no read-back.
+struct ViewerCase {
+  std::unique_ptr<render::Renderer> renderer;
+  render::Camera camera;
+  Mesh mesh;
+  const EyelidEngine* engine = nullptr;
+};
+
+Result<std::shared_ptr<ViewerCase>> make_viewer_case(const bench::BenchHead& h) {
+  auto vc = std::make_shared<ViewerCase>();
+  auto r = render::Renderer::create_headless(1280, 720, render::renderer_options(render::Quality::fast));
+  if (!r) return r.error();
+  vc->renderer = std::move(*r);
+  vc->mesh = h.head.mesh;
+  if (auto ok = vc->renderer->set_mesh(vc->mesh, h.head.rig); !ok) return ok.error();
+  auto cam = render::named_camera("face", vc->mesh, h.head.rig, 1280.f / 720.f);
+  if (!cam) return cam.error();
+  vc->camera = *cam;
+  vc->engine = &h.engine(LidMethod::palpebra);
+  return vc;
+}
+
+void viewer_frame(ViewerCase& vc, long long frame) {
+  const LidState s = bench::frame_state(frame);
+  (void)render::upload_frame(*vc.renderer, *vc.engine, s, vc.mesh);
+  vc.renderer->draw_offscreen(vc.camera);
+}
+
 const TimedCase* find_case(const std::vector<TimedCase>& cases, const std::string& name) {
   for (const TimedCase& c : cases)
     if (c.name == name) return &c;
@@ -124,6 +154,10 @@ struct BenchRun {
   std::string ratio_head;
   double behaviour_x = 0;
   std::vector<Target> targets;
+  // render figures (null in the JSON when not measured)
+  std::string viewer_case;        // the timed case behind viewer_fps
+  std::optional<double> viewer_fps, demo_fps;
+  std::string demo_head;
 };
 
 void progress(const std::string& s) { std::fprintf(stderr, "palpebra bench: %s\n", s.c_str()); }
@@ -253,6 +287,16 @@ bool time_frame_cases(const BenchOptions& o, BenchRun& run) {
       std::shared_ptr<RenderCase> r = *rc;
       add(main_head, "render-1280x720", "render", [r](long long f) { render_frame(*r, f); });
     }
+    // The viewer figure on the viewer's default head (the scanned one) when it is here.
+    bench::BenchHead& viewer_head = *(run.heads.back()->name == "ict" ? run.heads.back() : run.heads.front());
+    auto vc = make_viewer_case(viewer_head);
+    if (!vc) {
+      run.notes.push_back("viewer render skipped: " + vc.error().message);
+    } else {
+      std::shared_ptr<ViewerCase> v = *vc;
+      run.viewer_case = viewer_head.name + "/viewer-fast-1280x720";
+      add(viewer_head, "viewer-fast-1280x720", "render", [v](long long f) { viewer_frame(*v, f); });
+    }
   }
   run.to.batch_s = o.quick ? 0.01 : 0.1;
   run.to.rounds = o.quick ? 3 : 9;
@@ -330,6 +374,12 @@ void compute_targets(const BenchOptions& o, BenchRun& run) {
   targets.push_back({"behaviour engine x real time", "builtin", run.behaviour_x, 1e5});
   if (run.jitter)
     targets.push_back({"soak frame max / median (CPU time)", main_head.name, run.jitter->cpu.max_over_median(), 10, true});
+  if (!run.viewer_case.empty()) {
+    run.viewer_fps = 1e9 / find_case(cases, run.viewer_case)->median_ns();
+    targets.push_back({"viewer fps, fast, 1280x720 (pose, upload, draw, finish)",
+                       run.viewer_case.substr(0, run.viewer_case.find('/')), *run.viewer_fps, 30});
+  }
+  if (run.demo_fps) targets.push_back({"demo fps, high, 1920x1080, encoding included", run.demo_head, *run.demo_fps, 10});
   if (ratio_head != "ict") run.notes.push_back("the dense and naive targets are for the ICT head; shown on the built-in head");
 }
 
@@ -422,6 +472,13 @@ bool write_json(const BenchOptions& o, const BenchRun& run) {
                 {"touched", c.touched},    {"heads", crowd_heads},
                 {"threads", o.threads},    {"head_frames_per_s", c.hfps}};
   j["behaviour"] = {{"realtime_x", run.behaviour_x}};
+  // The viewer's per-frame work at fast quality and the demo's frames/s at
+  // high quality with encoding; null when not measured (--no-render, no GL).
+  auto figure = [](const std::optional<double>& v) { return v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json(); };
+  j["render"] = {{"viewer_fps_1280x720", figure(run.viewer_fps)},
+                 {"demo_fps_1920x1080", figure(run.demo_fps)},
+                 {"viewer_head", run.viewer_case.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(run.viewer_case.substr(0, run.viewer_case.find('/')))},
+                 {"demo_head", run.demo_head.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(run.demo_head)}};
   if (run.jitter) {
     const SoakJitter& jitter = *run.jitter;
     j["soak_jitter"] = {{"head", main_head.name},

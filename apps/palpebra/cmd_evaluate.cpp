@@ -92,6 +92,7 @@ int run_evaluate(const EvaluateOptions& o) {
   // 2. Figs. 4.6-4.9: the compare grid, rows up 15, down 15, up 7.5, down 7.5.
   {
     RenderOptions ro;
+    ro.still = true;  // figures are stills: high quality multisamples
     ro.size = "480x300";
     Result<std::unique_ptr<render::Renderer>> renderer = make_renderer(ro);
     if (!renderer) return fail("figures: " + renderer.error().message);

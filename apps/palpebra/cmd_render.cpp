@@ -123,6 +123,7 @@ void add_render_command(CLI::App& app, Runner& run) {
   add_head_options(*sub, o->head);
   add_gaze_options(*sub, o->gaze);
   add_render_options(*sub, o->render, "left-eye");
+  o->render.still = true;
   sub->add_option("--method", o->method, "lid method: " + lid_method_list())->capture_default_str();
   sub->add_option("--compare", o->compare, "comma-separated methods to render side by side, labelled");
   sub->add_option("--calibration", o->calibration, "calibration tables from `palpebra calibrate --out`");

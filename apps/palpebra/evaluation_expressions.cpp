@@ -17,6 +17,7 @@ Result<json> expressions_section(const BuiltinSetup& setup, const std::filesyste
   const Head& head = *setup.head;
   const EyelidEngine& engine = setup.engine(LidMethod::palpebra);
   RenderOptions ro;
+  ro.still = true;  // figures are stills: high quality multisamples
   ro.size = "400x300";
   ro.camera = "face";
   Result<std::unique_ptr<render::Renderer>> renderer = make_renderer(ro);

@@ -10,9 +10,14 @@ namespace palpebra::cli {
 
 void add_render_options(CLI::App& sub, RenderOptions& o, const std::string& default_camera) {
   o.camera = default_camera;
-  sub.add_option("--camera", o.camera, "named camera: face, eyes, left-eye, three-quarter")->capture_default_str();
+  sub.add_option("--camera", o.camera, "named camera: face, eyes, left-eye, right-eye, three-quarter")->capture_default_str();
   sub.add_option("--size", o.size, "image size WxH in pixels")->capture_default_str();
   sub.add_option("--iris-colour", o.iris_colour, "iris mid tone R,G,B in [0, 1]");
+  sub.add_option("--quality", o.quality,
+                 "fast (no anti-aliasing, skin lit per vertex) or high (every shading term per pixel; 4x "
+                 "anti-aliasing for stills)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"fast", "high"}));
 }
 
 Result<std::array<int, 2>> parse_size(const std::string& s) {
@@ -31,7 +36,9 @@ Result<std::array<int, 2>> parse_size(const std::string& s) {
 Result<std::unique_ptr<render::Renderer>> make_renderer(const RenderOptions& o) {
   Result<std::array<int, 2>> size = parse_size(o.size);
   if (!size) return size.error();
-  render::RendererOptions ro;
+  Result<render::Quality> quality = render::parse_quality(o.quality);
+  if (!quality) return Error{"--" + quality.error().message};
+  render::RendererOptions ro = render::renderer_options(*quality, o.still);
   if (!o.iris_colour.empty()) {
     float c[3];
     size_t start = 0;

@@ -15,6 +15,8 @@ struct RenderOptions {
   std::string camera = "left-eye";
   std::string size = "1280x720";
   std::string iris_colour;  // "R,G,B" in [0, 1]; empty: the renderer's default
+  std::string quality = "high";  // --quality fast|high (render/renderer.hpp's Quality)
+  bool still = false;            // a still image: high quality multisamples (render)
 };
 
 void add_render_options(CLI::App& sub, RenderOptions& options, const std::string& default_camera);

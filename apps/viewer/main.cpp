@@ -1,7 +1,7 @@
 // palpebra-viewer: interactive view of a head whose eyes follow the mouse.
 //
 //   palpebra-viewer [--head default|builtin|FILE] [--units mm|cm|m] [--rig FILE] [--method M] [--split 1|2|4]
-//                   [--size WxH] [--frames N --screenshot FILE]
+//                   [--size WxH] [--quality fast|high] [--frames N --screenshot FILE]
 //
 // Mouse: left-drag orbits, right-drag pans, wheel zooms; the eyes look at the
 // cursor (a point on a plane ~400 mm in front of the face, with vergence).
@@ -69,7 +69,7 @@ GLFWwindow* open_window(App& app, const ViewerOptions& o) {
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
   glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
-  glfwWindowHint(GLFW_SAMPLES, 4);
+  glfwWindowHint(GLFW_SAMPLES, app.quality == render::Quality::high ? 4 : 0);  // --quality
   GLFWwindow* window = glfwCreateWindow(o.width, o.height, "palpebra-viewer", nullptr, nullptr);
   if (!window) {
     std::fprintf(stderr, "palpebra-viewer: cannot open a %dx%d window with an OpenGL 3.3 core context\n", o.width,

@@ -51,7 +51,7 @@ Result<void> build_panels(App& app) {
       p.status = engine.error().message;
       p.eye_vertices = render::eyeball_vertices(app.head.rig);
     }
-    render::RendererOptions options;
+    const render::RendererOptions options = render::renderer_options(app.quality);
     auto r = render::Renderer::create_in_current_context(64, 64, options);
     if (!r) return r.error();
     p.renderer = std::move(r.value());

@@ -60,6 +60,7 @@ struct App {
   OrbitState orbit, orbit_home;
   float iris_colour[3] = {0.33f, 0.47f, 0.60f};
   float lid_shadow = 1;
+  render::Quality quality = render::Quality::fast;  // --quality (render/renderer.hpp)
   std::string message;
   char head_path[512] = "";
   bool dragging_left = false, dragging_right = false;

@@ -55,6 +55,12 @@ std::optional<int> parse_viewer_options(int argc, char** argv, App& app, ViewerO
   cli.add_option("--method", method_name, "lid method: " + lid_method_list());
   cli.add_option("--split", app.split, "1, 2 or 4 panels side by side (gaze-locked)")->check(CLI::IsMember({1, 2, 4}));
   cli.add_option("--size", size, "window size WxH");
+  std::string quality = "fast";
+  cli.add_option("--quality", quality,
+                 "fast (no anti-aliasing, skin lit per vertex: >= 30 fps at 1280x720 on 2 cores with llvmpipe) or "
+                 "high (every shading term per pixel, 4x anti-aliasing)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"fast", "high"}));
   cli.add_option("--frames", o.frames, "run this many frames, then exit (with --screenshot)")->check(CLI::NonNegativeNumber);
   cli.add_option("--screenshot", o.screenshot, "PNG written after --frames frames");
   cli.add_flag("--screenshot-ui", o.screenshot_ui, "include the control panel in screenshots");
@@ -67,6 +73,7 @@ std::optional<int> parse_viewer_options(int argc, char** argv, App& app, ViewerO
     return cli.exit(e);
   }
   app.rig_head = app.head_spec;
+  app.quality = *render::parse_quality(quality);  // checked by CLI11 above
   if (std::optional<int> exit = set_start_expression(app, emotion_text, au_text)) return exit;
   if (!parse_size(size, o.width, o.height)) {
     std::fprintf(stderr, "palpebra-viewer: --size '%s': expected WxH, e.g. 1280x720\n", size.c_str());

@@ -32,7 +32,7 @@ Eigen::Matrix4f Camera::projection(float aspect) const {
   return m;
 }
 
-std::vector<std::string> camera_names() { return {"face", "eyes", "left-eye", "three-quarter"}; }
+std::vector<std::string> camera_names() { return {"face", "eyes", "left-eye", "right-eye", "three-quarter"}; }
 
 Camera orbit_camera(const Vec3& target, float yaw_deg, float pitch_deg, float distance_mm, float fov_y_deg) {
   const float y = float(deg_to_rad(yaw_deg)), p = float(deg_to_rad(pitch_deg));
@@ -79,10 +79,12 @@ Result<Camera> named_camera(std::string_view name, const Mesh& mesh, const HeadR
     h = 0.55f * ipd;
     centre = Vec3(mid.x(), mid.y() + 0.05f * ipd, apex);
     fov = 18;
-  } else if (name == "left-eye") {
+  } else if (name == "left-eye" || name == "right-eye") {
+    const int e = name == "left-eye" ? 0 : 1;
+    const Vec3 eye = rig.eyes[e].eyeball.centre;
     w = 0.8f * ipd;
     h = 0.5f * ipd;
-    centre = Vec3(left.x(), left.y() + 0.03f * ipd, left.z() + rig.eyes[0].eyeball.apex_distance_mm());
+    centre = Vec3(eye.x(), eye.y() + 0.03f * ipd, eye.z() + rig.eyes[e].eyeball.apex_distance_mm());
     fov = 18;
   } else {
     std::string known;

@@ -114,6 +114,21 @@ void draw_interiors(Renderer::Impl& m, GLuint program) {
 }
 }  // namespace
 
+const char* quality_name(Quality q) { return q == Quality::fast ? "fast" : "high"; }
+
+Result<Quality> parse_quality(std::string_view text) {
+  if (text == "fast") return Quality::fast;
+  if (text == "high") return Quality::high;
+  return Error{"quality '" + std::string(text) + "': expected fast or high"};
+}
+
+RendererOptions renderer_options(Quality q, bool still) {
+  RendererOptions o;
+  o.quality = q;
+  o.msaa_samples = q == Quality::high && still ? 4 : 1;
+  return o;
+}
+
 Result<std::unique_ptr<Renderer>> Renderer::create_headless(int width, int height, const RendererOptions& options) {
   auto ctx = GlContext::create_headless();
   if (!ctx) return ctx.error();
@@ -140,16 +155,19 @@ Result<void> Renderer::init(int width, int height, const RendererOptions& option
     return Error{std::string("renderer: OpenGL 3.3 core is needed, the context is ") + version};
   impl_ = std::make_unique<Impl>();
   look_ = options.look;
+  quality_ = options.quality;
   GLint max_samples = 1;
   glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
   impl_->samples = std::clamp(options.msaa_samples, 1, std::max(1, max_samples));
+  const bool high = quality_ == Quality::high;
   for (int k = 0; k < shaders::shade_kind_count; ++k) {
-    const std::string fs = "#version 330 core\n#define KIND " + std::to_string(k) + "\n" + shaders::mesh_fragment;
-    auto mp = link_program(shaders::mesh_vertex, fs.c_str(), ("mesh kind " + std::to_string(k)).c_str());
+    const std::string vs = shaders::mesh_source(k, high, true), fs = shaders::mesh_source(k, high, false);
+    auto mp = link_program(vs.c_str(), fs.c_str(), ("mesh kind " + std::to_string(k)).c_str());
     if (!mp) return mp.error();
     impl_->mesh_programs[size_t(k)] = *mp;
   }
-  auto kp = link_program(shaders::mesh_vertex, shaders::mask_fragment, "mask");
+  const std::string mask_vs = shaders::mesh_source(-1, false, true);
+  auto kp = link_program(mask_vs.c_str(), shaders::mask_fragment, "mask");
   if (!kp) return kp.error();
   impl_->mask_program = *kp;
   auto bp = link_program(shaders::background_vertex, shaders::background_fragment, "background");
@@ -310,16 +328,25 @@ void Renderer::set_eye_gaze(const Gaze& gaze) {
 
 void Renderer::draw_scene(const Camera& camera, float aspect) {
   Impl& m = *impl_;
-  glDisable(GL_DEPTH_TEST);
-  glDepthMask(GL_FALSE);
+  // The background gradient is drawn after the opaque parts, at the far
+  // plane, so the depth test rejects it early wherever the head covers it
+  // (in a close-up, nearly everywhere).
+  auto background = [&] {
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LEQUAL);
+    glDepthMask(GL_FALSE);
+    glDisable(GL_BLEND);
+    glUseProgram(m.background_program);
+    glUniform3fv(m.loc(m.background_program, "u_top"), 1, look_.background_top.data());
+    glUniform3fv(m.loc(m.background_program, "u_bottom"), 1, look_.background_bottom.data());
+    glBindVertexArray(m.empty_vao);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+  };
+  if (!m.has_mesh) {
+    background();
+    return;
+  }
   glDisable(GL_BLEND);
-  glUseProgram(m.background_program);
-  glUniform3fv(m.loc(m.background_program, "u_top"), 1, look_.background_top.data());
-  glUniform3fv(m.loc(m.background_program, "u_bottom"), 1, look_.background_bottom.data());
-  glBindVertexArray(m.empty_vao);
-  glDrawArrays(GL_TRIANGLES, 0, 3);
-  if (!m.has_mesh) return;
-
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glDepthMask(GL_TRUE);
@@ -372,8 +399,15 @@ void Renderer::draw_scene(const Camera& camera, float aspect) {
     glUniform1fv(m.loc(p, "u_iris_radius"), 2, iris_r.data());
     glUniform1fv(m.loc(p, "u_pupil_radius"), 2, pupil_r.data());
     glUniform1i(m.loc(p, "u_margin_count"), m.margins.count);
-    glUniform3fv(m.loc(p, "u_upper"), 2 * shaders::kMarginSamples, m.margins.upper[0].data());
-    glUniform3fv(m.loc(p, "u_lower"), 2 * shaders::kMarginSamples, m.margins.lower[0].data());
+    const std::array<MarginFit, 2>& uf = m.margins.upper_fit;
+    const std::array<MarginFit, 2>& lf = m.margins.lower_fit;
+    const std::array<Eigen::Vector4f, 2> upper_fit{uf[0].coeff, uf[1].coeff}, lower_fit{lf[0].coeff, lf[1].coeff};
+    const Eigen::Vector4f upper_span(uf[0].centre_x, uf[0].half_width, uf[1].centre_x, uf[1].half_width);
+    const Eigen::Vector4f lower_span(lf[0].centre_x, lf[0].half_width, lf[1].centre_x, lf[1].half_width);
+    glUniform4fv(m.loc(p, "u_upper_fit"), 2, upper_fit[0].data());
+    glUniform4fv(m.loc(p, "u_lower_fit"), 2, lower_fit[0].data());
+    glUniform4fv(m.loc(p, "u_upper_span"), 1, upper_span.data());
+    glUniform4fv(m.loc(p, "u_lower_span"), 1, lower_span.data());
   };
   glBindVertexArray(m.vao);
   for (const PartDraw& d : m.parts) {
@@ -384,6 +418,7 @@ void Renderer::draw_scene(const Camera& camera, float aspect) {
   use(shaders::shade_pupil);
   draw_interiors(m, m.mesh_programs[shaders::shade_pupil]);
   glUniformMatrix4fv(m.loc(m.mesh_programs[shaders::shade_pupil], "u_model"), 1, GL_FALSE, identity.data());
+  background();
   // Clear layers last, blended (premultiplied alpha), without writing depth.
   glEnable(GL_BLEND);
   glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
@@ -432,6 +467,48 @@ Image Renderer::render(const Camera& camera) {
   }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   return read_back(m.resolved.fbo, width_, height_, GL_RGB, 3);
+}
+
+Image Renderer::render_views(std::span<const View> views) {
+  if (context_) (void)context_->make_current();
+  Impl& m = *impl_;
+  const GLuint target = m.samples > 1 ? m.msaa.fbo : m.resolved.fbo;
+  glBindFramebuffer(GL_FRAMEBUFFER, target);
+  glViewport(0, 0, width_, height_);
+  glClearColor(0, 0, 0, 1);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_SCISSOR_TEST);
+  for (const View& v : views) {
+    glViewport(v.viewport.x, v.viewport.y, v.viewport.width, v.viewport.height);
+    glScissor(v.viewport.x, v.viewport.y, v.viewport.width, v.viewport.height);
+    draw_scene(v.camera, float(v.viewport.width) / float(std::max(v.viewport.height, 1)));
+  }
+  glDisable(GL_SCISSOR_TEST);
+  if (m.samples > 1) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, m.msaa.fbo);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, m.resolved.fbo);
+    glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  return read_back(m.resolved.fbo, width_, height_, GL_RGB, 3);
+}
+
+void Renderer::draw_offscreen(const Camera& camera) {
+  if (context_) (void)context_->make_current();
+  Impl& m = *impl_;
+  const GLuint target = m.samples > 1 ? m.msaa.fbo : m.resolved.fbo;
+  glBindFramebuffer(GL_FRAMEBUFFER, target);
+  glViewport(0, 0, width_, height_);
+  glClearColor(0, 0, 0, 1);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  draw_scene(camera, float(width_) / float(height_));
+  if (m.samples > 1) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, m.msaa.fbo);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, m.resolved.fbo);
+    glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  }
+  glFinish();
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
 Image Renderer::render_mask(const Camera& camera) {

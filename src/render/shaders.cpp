@@ -3,7 +3,7 @@
 
 namespace palpebra::render::shaders {
 
-const char* const mesh_vertex = R"(#version 330 core
+const char* const mesh_vertex = R"(
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec2 a_uv;
@@ -12,20 +12,26 @@ uniform mat4 u_model;  // identity for the head mesh; a synthetic cornea's pose 
 out vec3 v_position;
 out vec3 v_normal;
 out vec2 v_uv;
+#if VERTEX_LIT
+out vec3 v_lit;        // the skin's shaded, display-encoded colour (fast quality)
+#endif
 void main() {
   vec4 p = u_model * vec4(a_position, 1.0);
   v_position = p.xyz;
   v_normal = mat3(u_model) * a_normal;
   v_uv = a_uv;
+#if VERTEX_LIT
+  v_lit = skin_colour(p.xyz, normalize(v_normal));
+#endif
   gl_Position = u_view_proj * p;
 }
 )";
 
-const char* const mesh_fragment = R"(
-in vec3 v_position;
-in vec3 v_normal;
-in vec2 v_uv;
-out vec4 o_colour;
+const char* const mesh_common = R"(
+// Compiled once per part kind (KIND) and quality (HIGH 1: every term; 0: the
+// viewer's cheap terms). Costs are per fragment on llvmpipe, which shades 8
+// fragments at once: per-eye uniforms are chosen with selects, not indexed
+// by a per-fragment eye (a gather), and pow/acos are kept out of hot paths.
 
 uniform vec3 u_camera;
 uniform vec3 u_light_dir[3];     // towards the light, unit
@@ -42,9 +48,12 @@ uniform vec3 u_eye_up[2];        // the eye's up, rotated with it
 uniform float u_limbus_radius[2];
 uniform float u_iris_radius[2];
 uniform float u_pupil_radius[2];
-uniform int u_margin_count;      // samples per margin, 0 when the rig has none
-uniform vec3 u_upper[32];        // eye e's upper margin: [e*16, e*16 + count)
-uniform vec3 u_lower[32];
+uniform int u_margin_count;      // 0 when the rig has no margins
+// Each eye's margins as cubics y(t), t = (x - span.x) / span.y (lid_margins.hpp).
+uniform vec4 u_upper_fit[2];
+uniform vec4 u_lower_fit[2];
+uniform vec4 u_upper_span;       // eye 0: xy, eye 1: zw
+uniform vec4 u_lower_span;
 
 const float PI = 3.14159265358979;
 
@@ -64,24 +73,19 @@ float vnoise(vec2 p, float px) {
   return mix(mix(a, b, u.x), mix(c, d, u.x), u.y);
 }
 
-int eye_of(vec3 p) {
-  return distance(p, u_eye_centre[0]) <= distance(p, u_eye_centre[1]) ? 0 : 1;
+// x^(1/2.2) to within 0.003 on [0, 1] with two square roots (a fitted
+// 0.996 sqrt(x) + 0.0763 x^(1/4) - 0.0753 x): pow() per channel was a
+// quarter of a close-up's shading time on llvmpipe.
+vec3 encode_gamma(vec3 c) {
+  c = clamp(c, 0.0, 1.0);
+  vec3 s1 = sqrt(c);
+  return clamp(0.99617 * s1 + 0.07629 * sqrt(s1) - 0.07527 * c, 0.0, 1.0);
 }
 
-// Height of eye e's margin polyline at p.x; false when p.x is beyond it.
-bool margin_height(bool upper, int e, float x, out float y) {
-  y = 0.0;
-  for (int k = 0; k + 1 < u_margin_count; ++k) {
-    vec3 a = upper ? u_upper[e * 16 + k] : u_lower[e * 16 + k];
-    vec3 b = upper ? u_upper[e * 16 + k + 1] : u_lower[e * 16 + k + 1];
-    if ((x - a.x) * (x - b.x) <= 0.0) {
-      float t = abs(b.x - a.x) > 1e-5 ? (x - a.x) / (b.x - a.x) : 0.0;
-      y = mix(a.y, b.y, t);
-      return true;
-    }
-  }
-  return false;
-}
+// x^n for n = 2^k by squaring.
+float pow32(float x) { x *= x; x *= x; x *= x; x *= x; return x * x; }
+
+float cubic(vec4 c, float t) { return c.x + t * (c.y + t * (c.z + t * c.w)); }
 
 // Soft shadow and occlusion the lids cast on the globe: darkest just under the
 // upper margin (lid and lashes above), a little above the lower margin.
@@ -89,20 +93,23 @@ float lid_occlusion(vec3 p, int e) {
   if (u_margin_count < 2) {
     // No margins in the rig: the upper lid always covers the globe's top, so
     // shade the upper part of the globe (head up, not the eye's up) softly.
-    float h = dot(normalize(p - u_eye_centre[e]), vec3(0.0, 1.0, 0.0));
+    vec3 c0 = e == 0 ? u_eye_centre[0] : u_eye_centre[1];
+    float h = normalize(p - c0).y;
     return 1.0 - 0.45 * u_lid_shadow * smoothstep(0.05, 0.45, h);
   }
+  vec2 us = e == 0 ? u_upper_span.xy : u_upper_span.zw;
+  vec2 ls = e == 0 ? u_lower_span.xy : u_lower_span.zw;
+  float tu = (p.x - us.x) / us.y, tl = (p.x - ls.x) / ls.y;
   float s = 1.0;
-  float yu, yl;
-  if (margin_height(true, e, p.x, yu)) {
-    float d = max(yu - p.y, 0.0);
-    s *= 1.0 - 0.7 * u_lid_shadow * exp(-d / 1.8);
+  if (abs(tu) <= 1.0) {
+    float d = max(cubic(e == 0 ? u_upper_fit[0] : u_upper_fit[1], tu) - p.y, 0.0);
+    s *= 1.0 - 0.7 * u_lid_shadow * exp2(-d * 0.8015);   // exp(-d / 1.8 mm)
   } else {
     s *= 1.0 - 0.5 * u_lid_shadow;
   }
-  if (margin_height(false, e, p.x, yl)) {
-    float d = max(p.y - yl, 0.0);
-    s *= 1.0 - 0.28 * u_lid_shadow * exp(-d / 0.9);
+  if (abs(tl) <= 1.0) {
+    float d = max(p.y - cubic(e == 0 ? u_lower_fit[0] : u_lower_fit[1], tl), 0.0);
+    s *= 1.0 - 0.28 * u_lid_shadow * exp2(-d * 1.603);   // exp(-d / 0.9 mm)
   }
   return s;
 }
@@ -111,17 +118,28 @@ vec3 hemisphere_ambient(vec3 n) {
   return mix(vec3(0.05, 0.045, 0.045), vec3(0.16, 0.17, 0.19), 0.5 + 0.5 * n.y);
 }
 
-vec3 skin_shading(vec3 p, vec3 n, vec3 v, vec3 albedo, float wet, float spec_strength) {
-  vec3 wrap = vec3(0.55, 0.30, 0.25);    // red light scatters furthest under skin
+vec3 skin_shading(vec3 n, vec3 v, vec3 albedo, float wet, float spec_strength) {
+  // Wrapped diffuse per channel: red light scatters furthest under skin, so
+  // its terminator wraps furthest (a cheap stand-in for subsurface scattering).
+  const vec3 wrap = vec3(0.55, 0.30, 0.25);
+  const vec3 inv = 1.0 / (1.0 + wrap);
   vec3 c = hemisphere_ambient(n) * albedo * 1.4;
+#if HIGH
   for (int i = 0; i < 3; ++i) {
+#else
+  // fast: the key light wrapped, the fill and rim as plain Lambert terms
+  for (int i = 0; i < 1; ++i) {
+#endif
     float ndl = dot(n, u_light_dir[i]);
-    vec3 diff = clamp((vec3(ndl) + wrap) / (1.0 + wrap), 0.0, 1.0);
+    vec3 diff = clamp((vec3(ndl) + wrap) * inv, 0.0, 1.0);
     diff *= diff * 0.35 + 0.65;          // soften the wrapped terminator
     c += u_light_col[i] * albedo * diff;
   }
-  // Specular from the key light only (the fill and rim add little but cost):
-  // a broad, subtle sheen and, where the skin is wet, a sharp glint.
+#if !HIGH
+  c += (u_light_col[1] * max(dot(n, u_light_dir[1]), 0.0) + u_light_col[2] * max(dot(n, u_light_dir[2]), 0.0)) * albedo;
+#endif
+  // Specular from the key light only: a broad, subtle sheen and, where the
+  // skin is wet, a sharp glint.
   vec3 l = u_light_dir[0];
   vec3 h = normalize(l + v);
   float ndh = max(dot(n, h), 0.0);
@@ -129,41 +147,78 @@ vec3 skin_shading(vec3 p, vec3 n, vec3 v, vec3 albedo, float wet, float spec_str
   float f = 1.0 - max(dot(v, h), 0.0);
   float f2 = f * f;
   float fres = 0.04 + 0.96 * f2 * f2 * f;
-  float s28 = exp2(28.0 * log2(max(ndh, 1e-4)));
-  float spec = spec_strength * fres * s28 * ndl * 3.0;
-  float s140 = s28 * s28; s140 = s140 * s140 * s28;  // ndh^140
-  float wet_spec = wet * 2.2 * s140 * step(0.0, ndl);
+  float s32 = pow32(ndh);
+  float spec = spec_strength * fres * s32 * ndl * 3.0;
+  float s128 = s32 * s32; s128 *= s128;
+  float wet_spec = wet * 2.2 * s128 * step(0.0, ndl);
   return c + u_light_col[0] * vec3(spec + wet_spec);
 }
 
-// Sclera at p of eye e (rel = p - centre, split along / across the line of sight).
-vec3 sclera_shading(vec3 p, vec3 n, vec3 v, int e, vec3 rel, float along, vec3 perp, float rho) {
-  vec3 axis = u_eye_axis[e];
-  // Sclera: off-white, pinker toward the corners, darker in a soft ring at the limbus.
-  float theta = acos(clamp(along / max(length(rel), 1e-4), -1.0, 1.0));
+// Sclera at p of eye e (rel = p - centre, split along / across the line of
+// sight; cos_theta the cosine of the angle from it).
+vec3 sclera_shading(vec3 p, vec3 n, vec3 v, int e, vec3 axis, vec3 up, vec3 perp, float along, float cos_theta,
+                    float rho, float limbus) {
+  // Off-white, pinker toward the corners (60 to 30 degrees of cosine), darker
+  // in a soft ring at the limbus.
   vec3 albedo = vec3(0.80, 0.74, 0.69);
-  albedo = mix(albedo, vec3(0.78, 0.52, 0.48), 0.45 * smoothstep(0.55, 1.25, theta));
-  // fine vessels: thin noisy streaks toward the limbus
-  vec3 up = u_eye_up[e];
+  albedo = mix(albedo, vec3(0.78, 0.52, 0.48), 0.45 * (1.0 - smoothstep(0.32, 0.85, cos_theta)));
+#if HIGH
+  // fine vessels: thin noisy streaks toward the corners
   vec3 right = cross(up, axis);
   float phi = atan(dot(perp, right), dot(perp, up));
+  float theta = acos(clamp(cos_theta, -1.0, 1.0));
   float veins = vnoise(vec2((phi / (2.0 * PI) + 0.5) * 90.0, theta * 6.0), 90.0);
   veins = smoothstep(0.82, 0.97, veins) * smoothstep(0.35, 1.0, theta);
   albedo = mix(albedo, vec3(0.62, 0.20, 0.18), 0.35 * veins);
-  float limbal = along > 0.0 ? 1.0 - smoothstep(u_limbus_radius[e], u_limbus_radius[e] + 1.6, rho) : 0.0;
+#endif
+  float limbal = along > 0.0 ? 1.0 - smoothstep(limbus, limbus + 1.6, rho) : 0.0;
   albedo *= 1.0 - 0.35 * limbal;
-  float corner = 1.0 - 0.35 * smoothstep(0.6, 1.3, theta);
+  float corner = 1.0 - 0.35 * (1.0 - smoothstep(0.27, 0.83, cos_theta));
   vec3 diffuse = hemisphere_ambient(n) * 1.6;
-  float spec = 0.0;
-  for (int i = 0; i < 3; ++i) {
-    float ndl = dot(n, u_light_dir[i]);
-    diffuse += u_light_col[i] * clamp((ndl + 0.25) / 1.25, 0.0, 1.0);
-    spec += u_light_col[i].g * 0.35 * pow(max(dot(n, normalize(u_light_dir[i] + v)), 0.0), 90.0);
-  }
+  vec3 ndl = clamp((vec3(dot(n, u_light_dir[0]), dot(n, u_light_dir[1]), dot(n, u_light_dir[2])) + 0.25) * 0.8, 0.0, 1.0);
+  diffuse += u_light_col[0] * ndl.x + u_light_col[1] * ndl.y + u_light_col[2] * ndl.z;
+  // a moist sheen of the key light (n.h^90 ~ (n.h^32)^3)
+  float s = pow32(max(dot(n, normalize(u_light_dir[0] + v)), 0.0));
+  float spec = u_light_col[0].g * 0.35 * s * s * s;
   float occ = lid_occlusion(p, e) * corner;
-  return albedo * diffuse * occ + vec3(spec) * occ;
+  return (albedo * diffuse + vec3(spec)) * occ;
 }
 
+
+// Skin (KIND 0, 5 lid margin, 7 other) at p with unit normal n, display-encoded.
+vec3 skin_colour(vec3 p, vec3 n) {
+  vec3 v = normalize(u_camera - p);
+  // Thin two-sided shells face the viewer.
+  if (dot(n, v) < 0.0) n = -n;
+  vec3 d0 = p - u_eye_centre[0], d1 = p - u_eye_centre[1];
+  bool left = dot(d0, d0) <= dot(d1, d1);
+  vec3 rel = left ? d0 : d1;
+  float eye_radius = left ? u_eye_radius[0] : u_eye_radius[1];
+  vec3 albedo = KIND == 7 ? vec3(0.45, 0.30, 0.28) : u_skin_colour;
+  // Wet line: skin within a millimetre of the globe (the lid margin and the
+  // tear meniscus) is moist, pinker and strongly specular.
+  float len = length(rel);
+  float d = len - eye_radius;
+  float wet = 1.0 - smoothstep(0.15, 1.1, d);
+  if (KIND == 5) wet = max(wet, 0.8);
+  albedo = mix(albedo, vec3(0.50, 0.16, 0.14), 0.55 * wet);
+  // Socket occlusion: skin close to and behind the globe's front sits in the orbit.
+  vec3 axis = left ? u_eye_axis[0] : u_eye_axis[1];
+  float socket = (1.0 - smoothstep(0.0, 5.0, d)) * (1.0 - smoothstep(-0.6, 0.2, dot(rel, axis) / max(len, 1e-4)));
+  vec3 col = skin_shading(n, v, albedo, wet, 0.5) * (1.0 - 0.5 * socket);
+  col = col / (1.0 + 0.25 * col);
+  return encode_gamma(col);
+}
+)";
+
+const char* const mesh_fragment = R"(
+in vec3 v_position;
+in vec3 v_normal;
+in vec2 v_uv;
+#if VERTEX_LIT
+in vec3 v_lit;
+#endif
+out vec4 o_colour;
 void main() {
   vec3 p = v_position;
   vec3 n = normalize(v_normal);
@@ -171,80 +226,27 @@ void main() {
   // Thin two-sided parts (skin shells, lashes) face the viewer; eye parts keep
   // their outward normals so the cornea's Fresnel term stays right.
   if ((KIND == 0 || KIND >= 5) && KIND != 8 && dot(n, v) < 0.0) n = -n;
-  int e = eye_of(p);
-  vec3 c0 = u_eye_centre[e];
-  vec3 axis = u_eye_axis[e];
-  vec3 rel = p - c0;
-  float along = dot(rel, axis);
-  vec3 perp = rel - along * axis;
-  float rho = length(perp);                       // distance from the line of sight
+  vec3 d0 = p - u_eye_centre[0], d1 = p - u_eye_centre[1];
+  bool left = dot(d0, d0) <= dot(d1, d1);
+  int e = left ? 0 : 1;
+  vec3 rel = left ? d0 : d1;
+  float eye_radius = left ? u_eye_radius[0] : u_eye_radius[1];
   vec3 col;
   float alpha = 1.0;
 
   if (KIND == 0 || KIND == 5 || KIND == 7) {
-    vec3 albedo = KIND == 7 ? vec3(0.45, 0.30, 0.28) : u_skin_colour;
-    // Wet line: skin within a millimetre of the globe (the lid margin and the
-    // tear meniscus) is moist, pinker and strongly specular.
-    float d = length(p - c0) - u_eye_radius[e];
-    float wet = 1.0 - smoothstep(0.15, 1.1, d);
-    if (KIND == 5) wet = max(wet, 0.8);
-    albedo = mix(albedo, vec3(0.50, 0.16, 0.14), 0.55 * wet);
-    // Socket occlusion: skin close to and behind the globe's front sits in the orbit.
-    float socket = (1.0 - smoothstep(0.0, 5.0, d)) * smoothstep(0.2, -0.6, dot(normalize(rel), axis));
-    col = skin_shading(p, n, v, albedo, wet, 0.5) * (1.0 - 0.5 * socket);
-  } else if (KIND == 1) {
-    // A sclera that is a whole sphere (scanned heads paint the iris on it) is
-    // see-through over the cornea, so the iris part behind it shows.
-    if (along > 0.0 && rho < u_iris_radius[e] - 0.05) discard;
-    // its inside (seen through a pupil hole of an inner iris globe) is dark
-    if (dot(n, v) < 0.0) { o_colour = vec4(0.0, 0.0, 0.0, 1.0); return; }
-    col = sclera_shading(p, n, v, e, rel, along, perp, rho);
-  } else if (KIND == 2 && dot(n, v) < 0.0) {
-    // The inside of a whole-globe iris part, seen only through its pupil hole: dark.
-    col = vec3(0.006);
-  } else if (KIND == 2 && (along <= 0.0 || rho > u_iris_radius[e])) {
-    // An iris part that is a whole inner globe (scanned heads texture sclera and
-    // iris onto it): outside the iris it is sclera.
-    col = sclera_shading(p, n, v, e, rel, along, perp, rho);
-  } else if (KIND == 2 || KIND == 3) {
-    // Iris: radial fibres about the line of sight; black pupil inside.
-    float pr = u_pupil_radius[e];
-    float ir = u_iris_radius[e];
-    vec3 up = u_eye_up[e];
-    vec3 right = cross(up, axis);
-    float phi = atan(dot(perp, right), dot(perp, up)) / (2.0 * PI) + 0.5;
-    float t = clamp((rho - pr) / max(ir - pr, 1e-3), 0.0, 1.0);
-    vec3 albedo;
-    if (KIND == 3 || rho < pr) {
-      albedo = vec3(0.008);
-    } else {
-      float fib = 0.45 * vnoise(vec2(phi * 56.0, t * 2.5), 56.0)
-                + 0.35 * vnoise(vec2(phi * 150.0, t * 5.0 + 7.0), 150.0)
-                + 0.20 * vnoise(vec2(phi * 330.0, t * 9.0 + 3.0), 330.0);
-      float crypt = smoothstep(0.68, 0.9, vnoise(vec2(phi * 24.0, t * 4.0 + 11.0), 24.0)) * (1.0 - t);
-      albedo = u_iris_colour * (0.55 + 0.9 * fib);
-      // collarette: a paler, warmer ring a third of the way out
-      float coll = exp(-pow((t - 0.32) / 0.09, 2.0));
-      albedo = mix(albedo, albedo * 1.35 + vec3(0.09, 0.06, 0.01), 0.6 * coll);
-      // warm pupillary zone, dark pupillary ruff and dark limbal ring
-      albedo = mix(albedo, vec3(0.25, 0.16, 0.06), 0.45 * (1.0 - smoothstep(0.05, 0.3, t)));
-      albedo *= 1.0 - 0.85 * (1.0 - smoothstep(0.0, 0.05, t));
-      albedo *= 1.0 - 0.6 * crypt;
-      albedo *= 1.0 - 0.7 * smoothstep(0.78, 1.0, t);
-    }
-    vec3 diffuse = hemisphere_ambient(axis) * 2.0;
-    for (int i = 0; i < 3; ++i) {
-      // the iris is lit through the cornea: use the eye's axis, softly
-      float ndl = dot(normalize(axis + n), u_light_dir[i]);
-      diffuse += u_light_col[i] * clamp((ndl + 0.4) / 1.4, 0.0, 1.0);
-    }
-    col = albedo * diffuse * lid_occlusion(p, e);
+#if VERTEX_LIT
+    o_colour = vec4(v_lit, 1.0);
+#else
+    o_colour = vec4(skin_colour(p, n), 1.0);
+#endif
+    return;
   } else if (KIND == 6) {
     col = vec3(0.02, 0.015, 0.012) * (0.5 + 0.5 * max(dot(n, u_light_dir[0]), 0.0));
   } else if (KIND == 9) {
     // Lash cards (textured strips in scanned heads): procedural strands along
     // the lid, thinning with distance from the globe; premultiplied alpha.
-    float d = length(p - c0) - u_eye_radius[e];
+    float d = length(rel) - eye_radius;
     float u = p.x * 3.2 + 0.8 * vnoise(vec2(p.x * 1.7, 0.5), 1000.0);
     float strand = 1.0 - smoothstep(0.03, 0.16, abs(fract(u) - 0.5));
     strand *= step(0.35, hash(vec2(floor(u), 7.0)));  // not every strand is there
@@ -252,32 +254,95 @@ void main() {
     float a = strand * (1.0 - smoothstep(1.5 * len, 5.0 * len, d)) * 0.9;
     vec3 lc = vec3(0.025, 0.018, 0.014) * (0.6 + 0.4 * max(dot(n, u_light_dir[0]), 0.0));
     if (a < 0.02) discard;
-    o_colour = vec4(pow(lc, vec3(1.0 / 2.2)) * a, a);
+    o_colour = vec4(encode_gamma(lc) * a, a);
     return;
   } else {
-    // Cornea (4) or a wet film (8): clear; Fresnel reflection of a soft studio and
-    // a sharp highlight of each light; premultiplied alpha.
-    vec3 r = reflect(-v, n);
-    float f0 = KIND == 4 ? 0.025 : 0.02;
-    float fres = f0 + (1.0 - f0) * pow(1.0 - max(dot(n, v), 0.0), 5.0);
-    vec3 env = mix(vec3(0.03, 0.03, 0.035), vec3(0.55, 0.58, 0.62), smoothstep(-0.2, 0.7, r.y));
-    vec3 spec = vec3(0.0);
-    for (int i = 0; i < 3; ++i) {
-      float rl = max(dot(r, u_light_dir[i]), 0.0);
-      spec += u_light_col[i] * (3.0 * pow(rl, 900.0) + 0.25 * pow(rl, 60.0));
+    vec3 axis = left ? u_eye_axis[0] : u_eye_axis[1];
+    vec3 up = left ? u_eye_up[0] : u_eye_up[1];
+    float iris_r = left ? u_iris_radius[0] : u_iris_radius[1];
+    float along = dot(rel, axis);
+    vec3 perp = rel - along * axis;
+    float rho = length(perp);                       // distance from the line of sight
+    float cos_theta = along / max(length(rel), 1e-4);
+    float limbus = left ? u_limbus_radius[0] : u_limbus_radius[1];
+    if (KIND == 1) {
+      // A sclera that is a whole sphere (scanned heads paint the iris on it) is
+      // see-through over the cornea, so the iris part behind it shows.
+      if (along > 0.0 && rho < iris_r - 0.05) discard;
+      // its inside (seen through a pupil hole of an inner iris globe) is dark
+      if (dot(n, v) < 0.0) { o_colour = vec4(0.0, 0.0, 0.0, 1.0); return; }
+      col = sclera_shading(p, n, v, e, axis, up, perp, along, cos_theta, rho, limbus);
+    } else if (KIND == 2 && dot(n, v) < 0.0) {
+      // The inside of a whole-globe iris part, seen only through its pupil hole: dark.
+      col = vec3(0.006);
+    } else if (KIND == 2 && (along <= 0.0 || rho > iris_r)) {
+      // An iris part that is a whole inner globe (scanned heads texture sclera and
+      // iris onto it): outside the iris it is sclera.
+      col = sclera_shading(p, n, v, e, axis, up, perp, along, cos_theta, rho, limbus);
+    } else if (KIND == 2 || KIND == 3) {
+      // Iris: radial fibres about the line of sight; black pupil inside.
+      float pr = left ? u_pupil_radius[0] : u_pupil_radius[1];
+      vec3 right = cross(up, axis);
+      float phi = atan(dot(perp, right), dot(perp, up)) / (2.0 * PI) + 0.5;
+      float t = clamp((rho - pr) / max(iris_r - pr, 1e-3), 0.0, 1.0);
+      vec3 albedo;
+      if (KIND == 3 || rho < pr) {
+        albedo = vec3(0.008);
+      } else {
+#if HIGH
+        float fib = 0.45 * vnoise(vec2(phi * 56.0, t * 2.5), 56.0)
+                  + 0.35 * vnoise(vec2(phi * 150.0, t * 5.0 + 7.0), 150.0)
+                  + 0.20 * vnoise(vec2(phi * 330.0, t * 9.0 + 3.0), 330.0);
+        float crypt = smoothstep(0.68, 0.9, vnoise(vec2(phi * 24.0, t * 4.0 + 11.0), 24.0)) * (1.0 - t);
+#else
+        float fib = 0.55 * vnoise(vec2(phi * 56.0, t * 2.5), 56.0) + 0.45 * vnoise(vec2(phi * 150.0, t * 5.0 + 7.0), 150.0);
+        float crypt = 0.0;
+#endif
+        albedo = u_iris_colour * (0.55 + 0.9 * fib);
+        // collarette: a paler, warmer ring a third of the way out
+        float q = (t - 0.32) / 0.09;
+        float coll = exp2(-1.4427 * q * q);
+        albedo = mix(albedo, albedo * 1.35 + vec3(0.09, 0.06, 0.01), 0.6 * coll);
+        // warm pupillary zone, dark pupillary ruff and dark limbal ring
+        albedo = mix(albedo, vec3(0.25, 0.16, 0.06), 0.45 * (1.0 - smoothstep(0.05, 0.3, t)));
+        albedo *= 1.0 - 0.85 * (1.0 - smoothstep(0.0, 0.05, t));
+        albedo *= 1.0 - 0.6 * crypt;
+        albedo *= 1.0 - 0.7 * smoothstep(0.78, 1.0, t);
+      }
+      vec3 diffuse = hemisphere_ambient(axis) * 2.0;
+      // the iris is lit through the cornea: use the eye's axis, softly
+      vec3 m = normalize(axis + n);
+      vec3 ndl = clamp((vec3(dot(m, u_light_dir[0]), dot(m, u_light_dir[1]), dot(m, u_light_dir[2])) + 0.4) / 1.4, 0.0, 1.0);
+      diffuse += u_light_col[0] * ndl.x + u_light_col[1] * ndl.y + u_light_col[2] * ndl.z;
+      col = albedo * diffuse * lid_occlusion(p, e);
+    } else {
+      // Cornea (4) or a wet film (8): clear; Fresnel reflection of a soft studio and
+      // a sharp highlight of each light; premultiplied alpha.
+      vec3 r = reflect(-v, n);
+      float f0 = KIND == 4 ? 0.025 : 0.02;
+      float g = 1.0 - max(dot(n, v), 0.0);
+      float g2 = g * g;
+      float fres = f0 + (1.0 - f0) * g2 * g2 * g;
+      vec3 env = mix(vec3(0.03, 0.03, 0.035), vec3(0.55, 0.58, 0.62), smoothstep(-0.2, 0.7, r.y));
+      // rl^900 and rl^60 as exp(n (rl - 1)) near rl = 1, where they are not tiny
+      vec3 rl = vec3(dot(r, u_light_dir[0]), dot(r, u_light_dir[1]), dot(r, u_light_dir[2]));
+      vec3 sharp = exp2(min(rl - 1.0, 0.0) * 1298.4) * step(0.0, rl);
+      vec3 broad = exp2(min(rl - 1.0, 0.0) * 86.56) * step(0.0, rl);
+      vec3 k = 3.0 * sharp + 0.25 * broad;
+      vec3 spec = u_light_col[0] * k.x + u_light_col[1] * k.y + u_light_col[2] * k.z;
+      float occ = lid_occlusion(p, e);
+      spec *= occ;
+      env *= occ;
+      float strength = KIND == 4 ? 1.0 : 0.6;
+      col = (env * fres + spec) * strength;
+      alpha = clamp(fres * strength + max(max(spec.r, spec.g), spec.b), 0.0, 1.0);
+      o_colour = vec4(encode_gamma(col) * alpha, alpha);
+      return;
     }
-    float occ = lid_occlusion(p, e);
-    spec *= occ;
-    env *= occ;
-    float strength = KIND == 4 ? 1.0 : 0.6;
-    col = (env * fres + spec) * strength;
-    alpha = clamp(fres * strength + max(max(spec.r, spec.g), spec.b), 0.0, 1.0);
-    o_colour = vec4(pow(clamp(col, 0.0, 1.0), vec3(1.0 / 2.2)) * alpha, alpha);
-    return;
   }
   // simple filmic-ish shoulder, then gamma
   col = col / (1.0 + 0.25 * col);
-  o_colour = vec4(pow(clamp(col, 0.0, 1.0), vec3(1.0 / 2.2)), alpha);
+  o_colour = vec4(encode_gamma(col), alpha);
 }
 )";
 
@@ -329,5 +394,18 @@ uniform vec3 u_top;
 uniform vec3 u_bottom;
 void main() { o_colour = vec4(mix(u_bottom, u_top, clamp(v_height, 0.0, 1.0)), 1.0); }
 )";
+
+std::string mesh_source(int kind, bool high, bool vertex_stage) {
+  // Fast quality lights the skin per vertex: the scanned head's skin is
+  // dense enough (about 1 mm apart around the eyes) and per-fragment skin
+  // shading was the largest cost of a close-up on llvmpipe.
+  const bool skin = kind == shade_skin || kind == shade_lid_margin || kind == shade_other;
+  const bool vertex_lit = !high && skin;
+  std::string s = "#version 330 core\n#define KIND " + std::to_string(kind) + "\n#define HIGH " + (high ? "1" : "0") +
+                  "\n#define VERTEX_LIT " + (vertex_lit ? "1" : "0") + "\n";
+  s += mesh_common;
+  s += vertex_stage ? mesh_vertex : mesh_fragment;
+  return s;
+}
 
 }  // namespace palpebra::render::shaders

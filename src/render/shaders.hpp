@@ -1,15 +1,23 @@
 // Internal: the GLSL 3.30 core sources of the renderer (shaders.cpp).
 #pragma once
 
+#include <string>
+
 namespace palpebra::render::shaders {
 
-// Mesh vertex shader: a_position, a_normal, a_uv (locations 0, 1, 2).
+// Mesh vertex shader body: a_position, a_normal, a_uv (locations 0, 1, 2).
 extern const char* const mesh_vertex;
-// Shaded fragment shader body, without its #version line: the renderer
-// compiles one program per ShadeKind, prefixing "#version 330 core" and
-// "#define KIND <n>", so each program holds only its own branch (llvmpipe runs
-// every branch of a shader whose choice it cannot see at compile time).
+// The uniforms and shading functions both mesh stages share.
+extern const char* const mesh_common;
+// Shaded fragment shader body. The renderer compiles one program per
+// ShadeKind and quality (mesh_source), so each program holds only its own
+// branch (llvmpipe runs every branch of a shader whose choice it cannot see
+// at compile time).
 extern const char* const mesh_fragment;
+// The full source of a mesh stage: "#version 330 core", the defines KIND
+// (-1: the mask pass), HIGH (quality high) and VERTEX_LIT (fast quality's
+// skin, lit per vertex), mesh_common, then the stage's body.
+std::string mesh_source(int kind, bool high, bool vertex_stage);
 // Mask fragment shader: writes u_label / 255.
 extern const char* const mask_fragment;
 // Full-screen background gradient (no vertex attributes).

@@ -5,6 +5,7 @@
 //   face           the whole face from the front
 //   eyes           both eyes, close up, from the front
 //   left-eye       the head's left eye (+X) close up
+//   right-eye      the head's right eye (-X) close up
 //   three-quarter  the face from 35° toward the head's left, slightly above
 #pragma once
 
@@ -33,7 +34,7 @@ struct Camera {
   Eigen::Matrix4f projection(float aspect) const;
 };
 
-// "face, eyes, left-eye, three-quarter"
+// "face, eyes, left-eye, right-eye, three-quarter"
 std::vector<std::string> camera_names();
 // The named camera for `head`, framed for an image of width/height `aspect`.
 // Unknown names give an Error listing the known ones.

@@ -31,6 +31,7 @@
 #include <memory>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "palpebra/error.hpp"
@@ -53,10 +54,27 @@ struct Look {
   float lid_shadow = 1.0f;                 // 0 turns the lid shadow off, 1 is the default strength
 };
 
+// How much each frame may cost (`--quality fast|high`; docs/rendering.md has
+// the costs measured on llvmpipe):
+//   fast  the viewer's default: no multisampling; the skin lit per vertex
+//         (one wrapped key light, fill and rim as Lambert terms); the eyes per
+//         fragment without the sclera's vessels and with two iris octaves
+//   high  demo's, animate's and render's default: every term per fragment;
+//         4x multisampling for stills, none for video frames (on llvmpipe
+//         4x multisampling costs about 4x a frame)
+enum class Quality { fast, high };
+// "fast" / "high"; parse_quality gives an Error naming the text for anything else.
+const char* quality_name(Quality quality);
+Result<Quality> parse_quality(std::string_view text);
+
 struct RendererOptions {
   int msaa_samples = 4;  // 1 disables multisampling
   Look look;
+  Quality quality = Quality::high;  // the shading terms (msaa_samples stays as set)
 };
+// The options of a quality level: its shading, and its multisampling for a
+// still image (`still`) or for frames of a video or a window.
+RendererOptions renderer_options(Quality quality, bool still = false);
 
 // Where on the current framebuffer draw() paints (pixels, origin bottom-left as in GL).
 struct Viewport {
@@ -64,6 +82,12 @@ struct Viewport {
 };
 
 // What the last update_vertices sent, for tests and benchmarks.
+// One camera drawn into one rectangle of an image (render_views).
+struct View {
+  Camera camera;
+  Viewport viewport;
+};
+
 struct UploadStats {
   size_t vertices = 0;  // vertices sent
   size_t runs = 0;      // glBufferSubData calls
@@ -106,8 +130,17 @@ class Renderer {
   Image render(const Camera& camera);
   // Renders the ID/mask pass: a 1-channel image of MaskLabel values (mask_label.hpp).
   Image render_mask(const Camera& camera);
+  // Several views into one offscreen image (each its own rectangle, cleared
+  // to the background, drawn with its camera's aspect), resolved and read back
+  // once: cheaper than one render() per view. Pixels outside every view are black.
+  Image render_views(std::span<const View> views);
   // Draws into the currently bound framebuffer's `viewport` (the viewer's window).
   void draw(const Camera& camera, const Viewport& viewport);
+  // Draws into the offscreen framebuffer (multisampled and resolved as
+  // render() does) and waits until the GPU is done, without reading back: a
+  // viewer frame's drawing cost, for benchmarks.
+  void draw_offscreen(const Camera& camera);
+  Quality quality() const { return quality_; }
 
   // Changes the offscreen size.
   Result<void> resize(int width, int height);
@@ -128,6 +161,7 @@ class Renderer {
   std::unique_ptr<Impl> impl_;
   int width_ = 0, height_ = 0;
   Look look_;
+  Quality quality_ = Quality::high;
   UploadStats upload_;
 };
 
