@@ -44,6 +44,9 @@ palpebra_test_area(cli palpebra_io palpebra_render)
 # ... and the CLI's progress bar (apps/palpebra/progress_bar.cpp), compiled in.
 if(TARGET test_cli)
   target_sources(test_cli PRIVATE ${PROJECT_SOURCE_DIR}/apps/palpebra/progress_bar.cpp)
+  # ... and the demo's frame layout and script (tests/cli/demo_layout_test.cpp).
+  target_sources(test_cli PRIVATE ${PROJECT_SOURCE_DIR}/apps/palpebra/demo_frame.cpp
+                                  ${PROJECT_SOURCE_DIR}/apps/palpebra/demo_script.cpp)
   target_include_directories(test_cli PRIVATE ${PROJECT_SOURCE_DIR}/apps/palpebra)
 endif()
 # The fuzz targets' bodies (fuzz/<format>.cpp) replay found crashes and seeds in the normal suites.

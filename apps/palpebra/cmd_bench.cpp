@@ -16,11 +16,14 @@
 #include <optional>
 #include <nlohmann/json.hpp>
 #include <thread>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include "animation_job.hpp"
 #include "bench_cases.hpp"
 #include "bench_timer.hpp"
+#include "demo_script.hpp"
+#include "demo_video.hpp"
 #include "commands.hpp"
 #include "palpebra/head/auto_rig.hpp"
 #include "palpebra/io/atomic_file.hpp"
@@ -95,6 +98,12 @@ struct ViewerCase {
   const EyelidEngine* engine = nullptr;
 };
 
+void viewer_frame(ViewerCase& vc, long long frame) {
+  const LidState s = bench::frame_state(frame);
+  (void)render::upload_frame(*vc.renderer, *vc.engine, s, vc.mesh);
+  vc.renderer->draw_offscreen(vc.camera);
+}
+
 Result<std::shared_ptr<ViewerCase>> make_viewer_case(const bench::BenchHead& h) {
   auto vc = std::make_shared<ViewerCase>();
   auto r = render::Renderer::create_headless(1280, 720, render::renderer_options(render::Quality::fast));
@@ -106,13 +115,9 @@ Result<std::shared_ptr<ViewerCase>> make_viewer_case(const bench::BenchHead& h) 
   if (!cam) return cam.error();
   vc->camera = *cam;
   vc->engine = &h.engine(LidMethod::palpebra);
+  // llvmpipe compiles a program's variants on first use: warm them up.
+  for (int f = 0; f < 3; ++f) viewer_frame(*vc, f);
   return vc;
-}
-
-void viewer_frame(ViewerCase& vc, long long frame) {
-  const LidState s = bench::frame_state(frame);
-  (void)render::upload_frame(*vc.renderer, *vc.engine, s, vc.mesh);
-  vc.renderer->draw_offscreen(vc.camera);
 }
 
 const TimedCase* find_case(const std::vector<TimedCase>& cases, const std::string& name) {
@@ -157,8 +162,21 @@ struct BenchRun {
   // render figures (null in the JSON when not measured)
   std::string viewer_case;        // the timed case behind viewer_fps
   std::optional<double> viewer_fps, demo_fps;
+  std::optional<double> viewer_cpu_ms, demo_cpu_ms;  // CPU per frame, all threads (and ffmpeg for the demo)
   std::string demo_head;
 };
+
+// Seconds of CPU (user + system) this process and its waited-for children
+// (ffmpeg) have used: on a shared machine a steadier measure than wall time.
+double cpu_seconds() {
+  double t = 0;
+  for (int who : {RUSAGE_SELF, RUSAGE_CHILDREN}) {
+    rusage u{};
+    getrusage(who, &u);
+    t += double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+  }
+  return t;
+}
 
 void progress(const std::string& s) { std::fprintf(stderr, "palpebra bench: %s\n", s.c_str()); }
 
@@ -295,6 +313,10 @@ bool time_frame_cases(const BenchOptions& o, BenchRun& run) {
     } else {
       std::shared_ptr<ViewerCase> v = *vc;
       run.viewer_case = viewer_head.name + "/viewer-fast-1280x720";
+      // CPU per frame over 10 frames, beside the timed case's wall time.
+      const double c0 = cpu_seconds();
+      for (int f = 0; f < 10; ++f) viewer_frame(*v, 100 + f);
+      run.viewer_cpu_ms = (cpu_seconds() - c0) * 100;
       add(viewer_head, "viewer-fast-1280x720", "render", [v](long long f) { viewer_frame(*v, f); });
     }
   }
@@ -335,6 +357,43 @@ bool time_crowds(const BenchOptions& o, BenchRun& run) {
   if (lod_head && !time_crowd(*lod_head, bench::CrowdMode::pose, "crowd_lod", "pose, LOD 3 mm lid edges")) return false;
   if (!time_crowd(main_head, bench::CrowdMode::drive, "crowd_drive", "drive only, for GPU skinning")) return false;
   return true;
+}
+
+// The demo figure (render.demo_fps_1920x1080): the demo's first frames
+// (its script on the viewer's head) rendered at high quality in its
+// 1920x1080 layout and encoded as the demo encodes them, to a temporary
+// file; the frames after the first (which compiles the programs) over the
+// wall seconds from its end to the encoder's close (encoding included).
+void time_demo_video(const BenchOptions& o, BenchRun& run) {
+  if (!o.render) return;
+  const bench::BenchHead& h = *(run.heads.back()->name == "ict" ? run.heads.back() : run.heads.front());
+  const long frames = o.quick ? 15 : 60;
+  progress("timing " + std::to_string(frames) + " demo frames at 1920x1080, high quality, encoded");
+  const Vec3 mid = 0.5f * (h.head.rig.eyes[0].eyeball.centre + h.head.rig.eyes[1].eyeball.centre);
+  const DemoScript script = demo_script(mid, double(frames) / 30.0, 30, 7, 100);
+  Result<std::vector<FrameState>> states = simulate(script.spec, h.head.rig.eyeballs());
+  if (!states) {
+    run.notes.push_back("demo timing skipped: " + states.error().message);
+    return;
+  }
+  const Animation anim{30, std::move(*states)};
+  RenderOptions ro;
+  ro.size = "1920x1080";
+  ro.quality = "high";
+  const std::filesystem::path mp4 =
+      std::filesystem::temp_directory_path() / ("palpebra_bench_demo_" + std::to_string(::getpid()) + ".mp4");
+  DemoVideoTiming timing;
+  Result<long> n =
+      write_demo_video(mp4.string(), h.head, h.engine(LidMethod::palpebra), anim, script, ro, frames, false, &timing);
+  std::error_code ec;
+  std::filesystem::remove(mp4, ec);
+  if (!n) {
+    run.notes.push_back("demo timing skipped: " + n.error().message);
+    return;
+  }
+  run.demo_fps = double(*n - 1) / timing.wall_s_after_first;
+  run.demo_cpu_ms = 1e3 * timing.cpu_s_after_first / double(*n - 1);
+  run.demo_head = h.name;
 }
 
 // Soak/jitter: one long session, every frame timed (soak_jitter.hpp).
@@ -411,6 +470,13 @@ void print_report(const BenchOptions& o, const BenchRun& run) {
               "  drive: behaviour step + both eyes' rotation matrices + each lid's contraction, blink, yaw;\n"
               "         no vertex posed on the CPU (for a GPU that skins with the engine's weights)\n");
   std::printf("behaviour engine: %.0fx real time\n", run.behaviour_x);
+  if (run.viewer_fps)
+    std::printf("viewer (fast, 1280x720, %s): %.1f fps (pose, upload, draw, finish; no read-back), %.1f ms CPU a frame\n",
+                run.viewer_case.substr(0, run.viewer_case.find('/')).c_str(), *run.viewer_fps,
+                run.viewer_cpu_ms.value_or(-1));
+  if (run.demo_fps)
+    std::printf("demo (high, 1920x1080, %s): %.1f frames/s, encoding included, %.1f ms CPU a frame (with ffmpeg)\n",
+                run.demo_head.c_str(), *run.demo_fps, run.demo_cpu_ms.value_or(-1));
   if (run.auto_rig_ms >= 0) std::printf("auto-rig (ict): %.1f ms\n", run.auto_rig_ms);
   if (run.export_s >= 0)
     std::printf("export: a %.0f s clip at 60 fps (%zu frames) simulated and written as .glb in %.1f s (%.1f s CPU); "
@@ -478,7 +544,9 @@ bool write_json(const BenchOptions& o, const BenchRun& run) {
   j["render"] = {{"viewer_fps_1280x720", figure(run.viewer_fps)},
                  {"demo_fps_1920x1080", figure(run.demo_fps)},
                  {"viewer_head", run.viewer_case.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(run.viewer_case.substr(0, run.viewer_case.find('/')))},
-                 {"demo_head", run.demo_head.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(run.demo_head)}};
+                 {"demo_head", run.demo_head.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(run.demo_head)},
+                 {"viewer_cpu_ms_per_frame", figure(run.viewer_cpu_ms)},
+                 {"demo_cpu_ms_per_frame", figure(run.demo_cpu_ms)}};
   if (run.jitter) {
     const SoakJitter& jitter = *run.jitter;
     j["soak_jitter"] = {{"head", main_head.name},
@@ -527,6 +595,7 @@ int run_bench(const BenchOptions& o) {
   if (!time_frame_cases(o, run)) return 1;
   if (!time_crowds(o, run)) return 1;
   time_soak_jitter(o, run);
+  time_demo_video(o, run);
   compute_targets(o, run);
   print_report(o, run);
   return write_json(o, run) ? 0 : 1;

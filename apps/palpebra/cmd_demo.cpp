@@ -1,12 +1,15 @@
-// `palpebra demo`: the main job. Ten seconds of the scanned head (or --head) in
-// listening mode: a scripted look around, a pursuit and a near target, idle gaze
-// and blinks, written as demo.glb, demo.mp4 and demo.csv.
+// `palpebra demo`: the main job. Twenty seconds of the scanned head (or --head):
+// listening, a look around, reading, a blink at downgaze, surprise and thinking
+// (demo_script.hpp), written as demo.glb, demo.mp4 (demo_frame.hpp's layout:
+// the face, both eyes close up, a caption) and demo.csv.
 #include <cstdio>
 #include <filesystem>
 
 #include "animation_job.hpp"
 #include "calibration_options.hpp"
 #include "commands.hpp"
+#include "demo_script.hpp"
+#include "demo_video.hpp"
 #include "head_source.hpp"
 
 namespace palpebra::cli {
@@ -19,6 +22,7 @@ struct DemoOptions {
   std::string method = "palpebra";
   bool no_video = false;
   double fps = 30;
+  double duration_s = 20;
   uint64_t seed = 7;
   double light_cd_m2 = 100;  // --light (parsed and checked in run_demo)
   std::string light;
@@ -27,40 +31,6 @@ struct DemoOptions {
 int fail(const std::string& m) {
   std::fprintf(stderr, "palpebra demo: error: %s\n", m.c_str());
   return 1;
-}
-
-// The demo's script, in the head frame (mm): look up to the left, down to the
-// right, follow a point across, read something near, then idle.
-BehaviourSpec demo_spec(const DemoOptions& o) {
-  BehaviourSpec s;
-  s.duration_s = 10;
-  s.fps = o.fps;
-  s.seed = o.seed;
-  s.pupil.light_cd_m2 = o.light_cd_m2;
-  s.mode = GazeMode::listening;
-  auto fixate = [](double t, Vec3 p) {
-    TargetEvent e;
-    e.t_s = t;
-    e.kind = TargetKind::fixate;
-    e.point_mm = p;
-    return e;
-  };
-  TargetEvent idle;
-  idle.t_s = 0;
-  idle.kind = TargetKind::idle;
-  s.timeline.push_back(idle);
-  s.timeline.push_back(fixate(1.2, Vec3(420, 300, 900)));
-  s.timeline.push_back(fixate(2.4, Vec3(-450, -380, 800)));
-  TargetEvent pursue;
-  pursue.t_s = 3.6;
-  pursue.kind = TargetKind::pursue;
-  pursue.path = {{0.0, Vec3(-350, 60, 700)}, {2.0, Vec3(350, 120, 700)}};
-  s.timeline.push_back(pursue);
-  s.timeline.push_back(fixate(6.2, Vec3(0, -90, 280)));  // a near target below: vergence, lids down
-  TargetEvent back = idle;
-  back.t_s = 7.6;
-  s.timeline.push_back(back);
-  return s;
 }
 
 int run_demo(const DemoOptions& options) {
@@ -75,7 +45,9 @@ int run_demo(const DemoOptions& options) {
   if (ec) return fail(o.out + ": cannot create the output folder: " + ec.message());
   Result<Head> head = load_head(o.head);
   if (!head) return fail(head.error().message);
-  const BehaviourSpec spec = demo_spec(o);
+  const Vec3 eyes_mid = 0.5f * (head->rig.eyes[0].eyeball.centre + head->rig.eyes[1].eyeball.centre);
+  const DemoScript script = demo_script(eyes_mid, o.duration_s, o.fps, o.seed, o.light_cd_m2);
+  const BehaviourSpec& spec = script.spec;
   Result<std::vector<FrameState>> frames = simulate(spec, head->rig.eyeballs());
   if (!frames) return fail(frames.error().message);
   Animation anim{spec.fps, std::move(*frames)};
@@ -91,7 +63,7 @@ int run_demo(const DemoOptions& options) {
   if (Result<void> w = write_animation_state_csv(csv, *head, *engine, anim); !w) return fail(w.error().message);
   std::printf("wrote %s\n", csv.c_str());
   if (!o.no_video) {
-    if (Result<void> w = write_animation_video(mp4, *head, *engine, anim, o.render); !w) return fail(w.error().message);
+    if (Result<long> w = write_demo_video(mp4, *head, *engine, anim, script, o.render); !w) return fail(w.error().message);
     std::printf("wrote %s\n", mp4.c_str());
   }
   return 0;
@@ -100,9 +72,15 @@ int run_demo(const DemoOptions& options) {
 
 void add_demo_command(CLI::App& app, Runner& run) {
   auto o = std::make_shared<DemoOptions>();
-  CLI::App* sub = app.add_subcommand("demo", "The main job: 10 s of living eyes as demo.glb, demo.mp4 and demo.csv");
+  CLI::App* sub = app.add_subcommand(
+      "demo", "The main job: 20 s of living eyes (listening, a look around, reading, a blink at downgaze, surprise, "
+              "thinking) as demo.glb, demo.mp4 (the face and both eyes close up, captioned) and demo.csv");
   add_head_options(*sub, o->head);
+  o->render.size = "1920x1080";
   add_render_options(*sub, o->render, "face");
+  sub->add_option("--duration", o->duration_s, "seconds (the script's segments after it are left out)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.1, 600.0));
   sub->add_option("--out", o->out, "output folder")->capture_default_str();
   sub->add_option("--method", o->method, "lid method: " + lid_method_list())->capture_default_str();
   sub->add_option("--fps", o->fps, "frames per second")->capture_default_str()->check(CLI::Range(1.0, 240.0));

@@ -59,6 +59,15 @@ TEST(BenchCommand, QuickJsonHasTheStableKeysForEveryCase) {
   for (const char* k : {"frames", "median_ns", "p99_ns", "max_ns", "max_over_median", "wall_max_over_median"})
     EXPECT_TRUE(j["soak_jitter"][k].is_number()) << "soak_jitter." << k;
   EXPECT_TRUE(j["machine"]["cpu"].is_string());
+  // Issue #18's render figures: the viewer's per-frame work at fast quality
+  // on the scanned head and the demo's frames/s at high with encoding, each
+  // with its CPU per frame (steadier than wall time on a shared machine).
+  ASSERT_TRUE(j.contains("render"));
+  for (const char* k : {"viewer_fps_1280x720", "demo_fps_1920x1080", "viewer_cpu_ms_per_frame", "demo_cpu_ms_per_frame"}) {
+    ASSERT_TRUE(j["render"][k].is_number()) << "render." << k;
+    EXPECT_GT(j["render"][k].get<double>(), 0) << "render." << k;
+  }
+  EXPECT_EQ(j["render"]["viewer_head"], "ict");
   // The export of a 5 s clip at 60 fps (frames 0..300): timed, within the
   // morph-basis tolerance (0.05 mm RMS, 0.2 mm max), each frame posed once.
   ASSERT_TRUE(j.contains("export"));
@@ -72,6 +81,20 @@ TEST(BenchCommand, QuickJsonHasTheStableKeysForEveryCase) {
   if (e["passes"] == 1) {
     EXPECT_EQ(e["posed_frames"], 301);
   }
+  std::filesystem::remove(json_path);
+}
+
+// Contract (issue #18): with --no-render both render figures are null, not
+// missing and not zero (a script can tell "not measured" from a figure).
+TEST(BenchCommand, NoRenderLeavesTheRenderFiguresNull) {
+  const auto json_path = cli_scratch("bench_no_render.json");
+  std::filesystem::remove(json_path);
+  const auto r = run_cli("bench --quick --ict none --no-render --crowd-heads 2 --json '" + json_path.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(slurp(json_path));
+  ASSERT_TRUE(j.contains("render"));
+  EXPECT_TRUE(j["render"].contains("viewer_fps_1280x720") && j["render"]["viewer_fps_1280x720"].is_null());
+  EXPECT_TRUE(j["render"].contains("demo_fps_1920x1080") && j["render"]["demo_fps_1920x1080"].is_null());
   std::filesystem::remove(json_path);
 }
 

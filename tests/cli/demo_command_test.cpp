@@ -34,7 +34,8 @@ TEST(DemoCommand, TenSecondsOfTheScannedHeadTwiceTheSameAndValid) {
   fs::remove_all(a);
   fs::remove_all(b);
   for (const fs::path& dir : {a, b}) {
-    const auto r = run_cli("demo --out '" + dir.string() + "' --no-video --fps " + std::to_string(fps));
+    // --duration 10: the first ten seconds of the 20 s script (issue #18), as this test always took.
+    const auto r = run_cli("demo --out '" + dir.string() + "' --no-video --duration 10 --fps " + std::to_string(fps));
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_NE(r.out.find("wrote " + (dir / "demo.glb").string()), std::string::npos) << r.out;
     EXPECT_FALSE(fs::exists(dir / "demo.mp4")) << "--no-video";

@@ -114,7 +114,7 @@ TEST(IctEndToEnd, DemoWithoutVideo) {
   SKIP_WITHOUT_ICT();
   const fs::path dir = cli_scratch("ict_e2e_demo");
   fs::remove_all(dir);
-  const auto r = run_cli("demo --no-video --fps 5 --out " + shell_quoted(dir) + " " + ict_args());
+  const auto r = run_cli("demo --no-video --duration 10 --fps 5 --out " + shell_quoted(dir) + " " + ict_args());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(slurp(dir / "demo.glb").substr(0, 4), "glTF");
   EXPECT_EQ(lines_of(dir / "demo.csv"), 51u + 1u) << "header + 51 frames (0 to 10 s at 5 fps)";

@@ -102,7 +102,7 @@ TEST(PupilOptions, BadLightIsRefusedWithNoOutput) {
 TEST(PupilOptions, DemoCsvHasThePupilColumns) {
   const fs::path dir = cli_scratch("pupil_demo_" + std::to_string(::getpid()));
   fs::remove_all(dir);
-  const auto r = run_cli("demo --head builtin --no-video --fps 10 --light 20 --out '" + dir.string() + "'");
+  const auto r = run_cli("demo --head builtin --no-video --duration 10 --fps 10 --light 20 --out '" + dir.string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const double d = mean_pupil(dir / "demo.csv");
   EXPECT_GT(d, 2.0);
