@@ -135,9 +135,11 @@ Result<GlbReport> write_animation_glb(const std::string& path, const Head& head,
   clip.fps = anim.fps;
   clip.basis = std::move(fitted.basis);
   clip.weights = std::move(fitted.fit.weights);
-  for (const FrameState& f : anim.frames)
+  for (const FrameState& f : anim.frames) {
     clip.eye_rotations.push_back({eye_rotation(head.rig.eyes[0].eyeball, f.gaze.eye[0]),
                                   eye_rotation(head.rig.eyes[1].eyeball, f.gaze.eye[1])});
+    clip.pupil_mm.push_back({float(f.pupil_mm[0]), float(f.pupil_mm[1])});
+  }
   if (Result<void> w = io::write_animated_glb(path, head, clip); !w) return w.error();
   GlbReport report;
   report.targets = clip.basis.deltas.size();
@@ -158,6 +160,7 @@ Result<void> render_frames(const std::string& label, const Head& head, const Eye
   Mesh posed = head.mesh;
   ProgressBar bar(long(anim.frames.size()), label);
   for (size_t f = 0; f < anim.frames.size(); ++f) {
+    r.set_pupil_diameters({float(anim.frames[f].pupil_mm[0]), float(anim.frames[f].pupil_mm[1])});
     Result<render::Image> img = render_state(r, head, engine, lid_state_of(anim.frames[f]), ro.camera, posed, f == 0);
     if (!img) return img.error();
     if (Result<void> w = sink(*img); !w) return w.error();

@@ -133,6 +133,8 @@ Result<void> write_animated_glb(const std::filesystem::path& path, const Head& h
   if (frames == 0) return Error{path.string() + ": the animation has no frames"};
   if (!(clip.fps > 0)) return Error{path.string() + ": the frame rate must be positive"};
   if (clip.weights.size() != frames) return Error{path.string() + ": weights and eye rotations differ in frame count"};
+  if (!clip.pupil_mm.empty() && clip.pupil_mm.size() != frames)
+    return Error{path.string() + ": pupil diameters and eye rotations differ in frame count"};
   const size_t K = clip.basis.deltas.size();
   for (const auto& w : clip.weights)
     if (w.size() != K) return Error{path.string() + ": a frame's weight count differs from the number of targets"};
@@ -261,6 +263,21 @@ Result<void> write_animated_glb(const std::filesystem::path& path, const Head& h
     eye_node[size_t(e)] = int(model.nodes.size() - 1);
     model.nodes[0].children.push_back(eye_node[size_t(e)]);
   }
+  // The pupils: a node per eye at the pupil (on the optical axis, at the
+  // corneal apex less the anterior chamber's ~3 mm), turning with the eye.
+  std::array<int, 2> pupil_node{-1, -1};
+  for (int e = 0; e < 2 && !clip.pupil_mm.empty(); ++e) {
+    if (eye_node[size_t(e)] < 0) continue;
+    const Eyeball& b = head.rig.eyes[size_t(e)].eyeball;
+    const Vec3 at = b.optical_axis.normalized() * std::max(b.apex_distance_mm() - 3.0f, 0.5f * b.radius_mm);
+    tinygltf::Node n;
+    n.name = e == 0 ? "pupil_left" : "pupil_right";
+    n.translation = {at.x() * kMetresPerMm, at.y() * kMetresPerMm, at.z() * kMetresPerMm};
+    n.extras = tinygltf::Value(tinygltf::Value::Object{{"pupil_reference_mm", tinygltf::Value(double(kPupilReferenceMm))}});
+    model.nodes.push_back(n);
+    pupil_node[size_t(e)] = int(model.nodes.size() - 1);
+    model.nodes[size_t(eye_node[size_t(e)])].children.push_back(pupil_node[size_t(e)]);
+  }
   tinygltf::Scene scene;
   scene.name = "palpebra";
   scene.nodes.push_back(0);
@@ -293,6 +310,22 @@ Result<void> write_animated_glb(const std::filesystem::path& path, const Head& h
     ch.sampler = int(anim.samplers.size() - 1);
     ch.target_node = eye_node[size_t(e)];
     ch.target_path = "rotation";
+    anim.channels.push_back(ch);
+  }
+  for (int e = 0; e < 2; ++e) {
+    if (pupil_node[size_t(e)] < 0) continue;
+    std::vector<float> sc(frames * 3);
+    for (size_t f = 0; f < frames; ++f)
+      for (int k = 0; k < 3; ++k) sc[f * 3 + size_t(k)] = clip.pupil_mm[f][size_t(e)] / kPupilReferenceMm;
+    tinygltf::AnimationSampler s;
+    s.input = t_acc;
+    s.output = bb.accessor(bb.view(sc.data(), sc.size() * 4), TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, frames);
+    s.interpolation = "LINEAR";
+    anim.samplers.push_back(s);
+    tinygltf::AnimationChannel ch;
+    ch.sampler = int(anim.samplers.size() - 1);
+    ch.target_node = pupil_node[size_t(e)];
+    ch.target_path = "scale";
     anim.channels.push_back(ch);
   }
   if (K > 0) {
@@ -370,6 +403,11 @@ Result<LoadedAnimation> read_animated_gltf(const std::filesystem::path& path) {
       if (!q) return q.error();
       auto& dst = out.eye_rotations[node == "eye_left" ? 0 : 1];
       for (size_t i = 0; i + 3 < q->size(); i += 4) dst.emplace_back((*q)[i + 3], (*q)[i], (*q)[i + 1], (*q)[i + 2]);
+    } else if (ch.target_path == "scale" && (node == "pupil_left" || node == "pupil_right")) {
+      Result<std::vector<float>> v = read_floats(model, s.output, 3, where + " output");
+      if (!v) return v.error();
+      auto& dst = out.pupil_mm[node == "pupil_left" ? 0 : 1];
+      for (size_t i = 0; i + 2 < v->size(); i += 3) dst.push_back((*v)[i] * kPupilReferenceMm);
     } else if (ch.target_path == "weights") {
       Result<std::vector<float>> w = read_floats(model, s.output, 1, where + " output");
       if (!w) return w.error();

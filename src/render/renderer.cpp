@@ -64,12 +64,15 @@ struct Renderer::Impl {
   // A black disc closing a whole-globe iris's own pupil hole (pupil_plug.hpp).
   std::array<ShapeRange, 2> plug{};
   std::array<PupilPlug, 2> plug_size{};
+  // The pupils as measured on the mesh, and as set_pupil_diameters asks (<= 0: measured).
+  std::array<float, 2> mesh_pupil_radius{}, pupil_diameter{};
 
   GLint loc(GLuint program, const char* name) const { return glGetUniformLocation(program, name); }
 
   // set_mesh's steps.
   size_t upload_mesh(const Mesh& mesh);
   void set_eye_shading(const Mesh& mesh);
+  void apply_pupils();
   void build_eye_shapes(const Mesh& mesh);
 };
 
@@ -85,10 +88,12 @@ Eigen::Matrix4f eye_model(const EyeShade& es) {
   return model;
 }
 
-// Draws the dark globe interiors, and the plugs of whole-globe irises' pupil
-// holes, with `program` (which has u_model).
-void draw_interiors(Renderer::Impl& m, GLuint program) {
+// Draws the dark globe interiors with `program`, and the plugs of whole-globe
+// irises' pupil holes with `plug_program` (both have u_model; the plug is
+// shaded as iris, so a pupil narrower than the scan's hole shows iris there).
+void draw_interiors(Renderer::Impl& m, GLuint program, GLuint plug_program, const std::function<void()>& before_plugs) {
   glBindVertexArray(m.cap_vao);
+  glUniform1i(glGetUniformLocation(program, "u_interior"), 1);
   for (int e = 0; e < 2; ++e) {
     const ShapeRange& r = m.interior[e];
     if (r.count == 0) continue;
@@ -99,6 +104,9 @@ void draw_interiors(Renderer::Impl& m, GLuint program) {
     glDrawElementsBaseVertex(GL_TRIANGLES, r.count, GL_UNSIGNED_INT, reinterpret_cast<void*>(size_t(r.first) * 4),
                              r.base);
   }
+  glUniform1i(glGetUniformLocation(program, "u_interior"), 0);
+  before_plugs();
+  program = plug_program;
   for (int e = 0; e < 2; ++e) {
     const ShapeRange& r = m.plug[e];
     if (r.count == 0) continue;
@@ -271,7 +279,22 @@ void Renderer::Impl::set_eye_shading(const Mesh& mesh) {
   for (int e = 0; e < 2; ++e) {
     eyes[e] = shading[e].shade;
     plug_size[e] = shading[e].plug;
+    mesh_pupil_radius[e] = eyes[e].pupil_radius;
   }
+  apply_pupils();
+}
+
+void Renderer::Impl::apply_pupils() {
+  for (int e = 0; e < 2; ++e) {
+    const float d = pupil_diameter[e];
+    eyes[e].pupil_radius = d > 0 ? std::clamp(0.5f * d, 0.5f, std::max(0.5f, eyes[e].iris_radius - 0.5f))
+                                 : mesh_pupil_radius[e];
+  }
+}
+
+void Renderer::set_pupil_diameters(const std::array<float, 2>& diameter_mm) {
+  impl_->pupil_diameter = diameter_mm;
+  impl_->apply_pupils();
 }
 
 // The eye-local shapes, in one buffer: the synthetic corneal caps of eyes
@@ -416,8 +439,10 @@ void Renderer::draw_scene(const Camera& camera, float aspect) {
     glDrawElements(GL_TRIANGLES, GLsizei(d.count), GL_UNSIGNED_INT, reinterpret_cast<void*>(size_t(d.first) * 4));
   }
   use(shaders::shade_pupil);
-  draw_interiors(m, m.mesh_programs[shaders::shade_pupil]);
+  draw_interiors(m, m.mesh_programs[shaders::shade_pupil], m.mesh_programs[shaders::shade_iris],
+                 [&] { use(shaders::shade_iris); });
   glUniformMatrix4fv(m.loc(m.mesh_programs[shaders::shade_pupil], "u_model"), 1, GL_FALSE, identity.data());
+  glUniformMatrix4fv(m.loc(m.mesh_programs[shaders::shade_iris], "u_model"), 1, GL_FALSE, identity.data());
   background();
   // Clear layers last, blended (premultiplied alpha), without writing depth.
   glEnable(GL_BLEND);
@@ -544,7 +569,8 @@ Image Renderer::render_mask(const Camera& camera) {
       glDrawElements(GL_TRIANGLES, GLsizei(d.count), GL_UNSIGNED_INT, reinterpret_cast<void*>(size_t(d.first) * 4));
     }
     glUniform1i(label, int(MaskLabel::pupil));  // seen through a hole in the eye: the pupil
-    draw_interiors(m, kp);
+    // the plug as iris: pupil inside the pupil radius (the mask shader's rule)
+    draw_interiors(m, kp, kp, [&] { glUniform1i(label, int(MaskLabel::iris)); });
     glBindVertexArray(0);
   }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);

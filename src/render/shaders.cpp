@@ -49,6 +49,7 @@ uniform float u_limbus_radius[2];
 uniform float u_iris_radius[2];
 uniform float u_pupil_radius[2];
 uniform int u_margin_count;      // 0 when the rig has no margins
+uniform int u_interior;          // 1 while the dark globe interiors are drawn (black, label pupil)
 // Each eye's margins as cubics y(t), t = (x - span.x) / span.y (lid_margins.hpp).
 uniform vec4 u_upper_fit[2];
 uniform vec4 u_lower_fit[2];
@@ -286,7 +287,9 @@ void main() {
       float phi = atan(dot(perp, right), dot(perp, up)) / (2.0 * PI) + 0.5;
       float t = clamp((rho - pr) / max(iris_r - pr, 1e-3), 0.0, 1.0);
       vec3 albedo;
-      if (KIND == 3 || rho < pr) {
+      // The pupil is the disc of radius pr (set_pupil_diameters): a pupil
+      // part wider than it shows iris outside it.
+      if (rho < pr || u_interior == 1) {
         albedo = vec3(0.008);
       } else {
 #if HIGH
@@ -352,6 +355,7 @@ in vec3 v_normal;
 in vec2 v_uv;
 out vec4 o_colour;
 uniform int u_label;
+uniform int u_interior;
 uniform vec3 u_eye_centre[2];
 uniform vec3 u_eye_axis[2];
 uniform float u_iris_radius[2];
@@ -365,6 +369,13 @@ void main() {
     if (along > 0.0 && length(rel - along * u_eye_axis[e]) < u_iris_radius[e] - 0.05) discard;
   }
   int label = u_label;
+  if (u_label == 4 && u_interior == 0) {  // a pupil part: iris outside the drawn pupil, as in the shaded pass
+    vec3 p = v_position;
+    int e = distance(p, u_eye_centre[0]) <= distance(p, u_eye_centre[1]) ? 0 : 1;
+    vec3 rel = p - u_eye_centre[e];
+    float along = dot(rel, u_eye_axis[e]);
+    if (length(rel - along * u_eye_axis[e]) >= u_pupil_radius[e]) label = 3;
+  }
   if (u_label == 3) {  // iris parts that are whole inner globes: sclera outside the iris
     vec3 p = v_position;
     int e = distance(p, u_eye_centre[0]) <= distance(p, u_eye_centre[1]) ? 0 : 1;

@@ -68,6 +68,30 @@ TEST(DemoCommand, TenSecondsOfTheScannedHeadTwiceTheSameAndValid) {
     EXPECT_GT(hi - lo, 20.0) << "eye " << e;
   }
   EXPECT_NE(std::find(anim->target_names.begin(), anim->target_names.end(), "eyeBlinkLeft"), anim->target_names.end());
+  // Issue #18: the pupil diameter rides in the glTF as the pupil nodes'
+  // animated scale (diameter / 4 mm), every frame, equal to demo.csv's
+  // left_pupil_mm / right_pupil_mm (to the CSV's printed precision).
+  std::istringstream rows(csv);
+  std::string header, first;
+  std::getline(rows, header);
+  std::getline(rows, first);
+  auto column = [&](const std::string& name) {
+    size_t col = 0, pos = 0;
+    for (size_t at = header.find(name); pos < at; ++pos) col += header[pos] == ',';
+    std::stringstream cells(first);
+    std::string cell;
+    for (size_t i = 0; i <= col; ++i) std::getline(cells, cell, ',');
+    return std::stod(cell);
+  };
+  ASSERT_NE(header.find("left_pupil_mm"), std::string::npos);
+  for (size_t e = 0; e < 2; ++e) {
+    ASSERT_EQ(anim->pupil_mm[e].size(), frames) << "pupil channel of eye " << e;
+    for (float d : anim->pupil_mm[e]) {
+      EXPECT_GE(d, 2.0f);
+      EXPECT_LE(d, 8.0f);
+    }
+    EXPECT_NEAR(anim->pupil_mm[e][0], column(e == 0 ? "left_pupil_mm" : "right_pupil_mm"), 1e-3) << e;
+  }
   // The Khronos glTF Validator: 0 errors and 0 warnings.
   const auto v = palpebra::test::validate_gltf(a / "demo.glb");
   PALPEBRA_SKIP_OR_FAIL_WITHOUT_VALIDATOR(v);

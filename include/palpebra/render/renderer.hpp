@@ -123,6 +123,13 @@ class Renderer {
   Result<void> update_vertices(const Mesh& mesh, std::span<const uint32_t> changed);
   // Each eye's line of sight, for the iris pattern, limbus and highlights.
   void set_eye_gaze(const Gaze& gaze);
+  // Each eye's pupil diameter (mm; left then right), e.g. FrameState::pupil_mm
+  // from the pupil model: the drawn pupil and the mask's pupil take it,
+  // clamped to [1, iris diameter - 1 mm], and the iris's fibres stretch
+  // between it and the limbus. A value <= 0 goes back to the pupil measured
+  // on the mesh (set_mesh's default). A scan's own pupil hole wider than the
+  // pupil is closed by iris (the plug is drawn as iris around the pupil).
+  void set_pupil_diameters(const std::array<float, 2>& diameter_mm);
   void set_look(const Look& look) { look_ = look; }
   const Look& look() const { return look_; }
 
