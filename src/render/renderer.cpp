@@ -19,6 +19,7 @@
 #include "gl_program.hpp"
 #include "globe_interior.hpp"
 #include "lash_cards.hpp"
+#include "lash_strands.hpp"
 #include "lid_margins.hpp"
 #include "palpebra/eyes/eye_pose.hpp"
 #include "palpebra/render/gl_context.hpp"
@@ -52,6 +53,7 @@ struct Renderer::Impl {
   std::vector<float> staging;
   std::vector<uint32_t> sorted_scratch;  // update_vertices' copy of a list that came unsorted
   std::vector<Vec3> normals;  // as uploaded by set_mesh: used when an update's mesh has none
+  std::vector<Vec2> uvs;      // as uploaded by set_mesh (lash cards' in strand coordinates, lash_strands.hpp)
   LidMarginSamples margins;
   // The eye-local shapes (shape_buffer.hpp), each posed by a per-eye model matrix.
   GLuint cap_vao = 0, cap_vbo = 0, cap_ebo = 0;
@@ -175,7 +177,8 @@ Result<void> Renderer::init(int width, int height, const RendererOptions& option
     impl_->mesh_programs[size_t(k)] = *mp;
   }
   const std::string mask_vs = shaders::mesh_source(-1, false, true);
-  auto kp = link_program(mask_vs.c_str(), shaders::mask_fragment, "mask");
+  const std::string mask_fs = std::string("#version 330 core\n") + shaders::lash_strands + shaders::mask_fragment;
+  auto kp = link_program(mask_vs.c_str(), mask_fs.c_str(), "mask");
   if (!kp) return kp.error();
   impl_->mask_program = *kp;
   auto bp = link_program(shaders::background_vertex, shaders::background_fragment, "background");
@@ -249,6 +252,13 @@ Result<void> Renderer::set_mesh(const Mesh& input, const HeadRig& rig) {
   const size_t bytes = m.upload_mesh(*mesh);
   m.set_eye_shading(*mesh);
   mark_lash_cards(*mesh, m.parts);
+  m.uvs = mesh->uvs;
+  set_lash_card_coordinates(*mesh, m.parts, m.eyes, m.uvs);
+  {
+    const std::vector<float> data = interleave_vertices(*mesh, m.uvs);
+    glBindBuffer(GL_ARRAY_BUFFER, m.vbo);
+    glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(data.size() * sizeof(float)), data.data());
+  }
   m.build_eye_shapes(*mesh);
   sample_lid_margins(*mesh, m.rig, m.margins);
   m.has_mesh = true;
@@ -335,7 +345,7 @@ Result<void> Renderer::update_vertices(const Mesh& mesh, std::span<const uint32_
     return Error{"renderer: update_vertices: vertex " + std::to_string(sorted.back()) + " out of range (mesh has " +
                  std::to_string(m.vertex_count) + ")"};
   glBindBuffer(GL_ARRAY_BUFFER, m.vbo);
-  upload_ = upload_vertex_runs(mesh, sorted, m.normals, m.staging);
+  upload_ = upload_vertex_runs(mesh, sorted, m.normals, m.uvs, m.staging);
   sample_lid_margins(mesh, m.rig, m.margins);
   return {};
 }
@@ -568,6 +578,14 @@ Image Renderer::render_mask(const Camera& camera) {
       glUniform1i(label, int(d.label));
       glDrawElements(GL_TRIANGLES, GLsizei(d.count), GL_UNSIGNED_INT, reinterpret_cast<void*>(size_t(d.first) * 4));
     }
+    // Lash cards: their strands (where the shaded pass's coverage is at least a half).
+    glUniform1i(m.loc(kp, "u_lash_card"), 1);
+    for (const PartDraw& d : m.parts) {
+      if (d.shade != shaders::shade_lash_card || d.role != Role::transparent || d.count == 0) continue;
+      glUniform1i(label, int(MaskLabel::lashes));
+      glDrawElements(GL_TRIANGLES, GLsizei(d.count), GL_UNSIGNED_INT, reinterpret_cast<void*>(size_t(d.first) * 4));
+    }
+    glUniform1i(m.loc(kp, "u_lash_card"), 0);
     glUniform1i(label, int(MaskLabel::pupil));  // seen through a hole in the eye: the pupil
     // the plug as iris: pupil inside the pupil radius (the mask shader's rule)
     draw_interiors(m, kp, kp, [&] { glUniform1i(label, int(MaskLabel::iris)); });

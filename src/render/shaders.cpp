@@ -245,16 +245,11 @@ void main() {
   } else if (KIND == 6) {
     col = vec3(0.02, 0.015, 0.012) * (0.5 + 0.5 * max(dot(n, u_light_dir[0]), 0.0));
   } else if (KIND == 9) {
-    // Lash cards (textured strips in scanned heads): procedural strands along
-    // the lid, thinning with distance from the globe; premultiplied alpha.
-    float d = length(rel) - eye_radius;
-    float u = p.x * 3.2 + 0.8 * vnoise(vec2(p.x * 1.7, 0.5), 1000.0);
-    float strand = 1.0 - smoothstep(0.03, 0.16, abs(fract(u) - 0.5));
-    strand *= step(0.35, hash(vec2(floor(u), 7.0)));  // not every strand is there
-    float len = 0.5 + 0.5 * hash(vec2(floor(u), 3.0));
-    float a = strand * (1.0 - smoothstep(1.5 * len, 5.0 * len, d)) * 0.9;
-    vec3 lc = vec3(0.025, 0.018, 0.014) * (0.6 + 0.4 * max(dot(n, u_light_dir[0]), 0.0));
-    if (a < 0.02) discard;
+    // Lash cards: curved, tapered strands (lash_strands above); premultiplied alpha.
+    float a = 0.95 * lash_coverage(v_uv, max(fwidth(v_uv), vec2(1e-4))).x;
+    if (a < 0.01) discard;
+    // dark brown-black hair with a faint sheen of the key light along it
+    vec3 lc = vec3(0.022, 0.016, 0.013) * (0.6 + 0.4 * max(dot(n, u_light_dir[0]), 0.0));
     o_colour = vec4(encode_gamma(lc) * a, a);
     return;
   } else {
@@ -349,13 +344,61 @@ void main() {
 }
 )";
 
-const char* const mask_fragment = R"(#version 330 core
+const char* const lash_strands = R"(
+// Lash strands on a card in (s, t) (lash_strands.hpp): s along the lid (mm),
+// t from root 0 to tip 1. Strands sit about every 0.85 mm of a card (with
+// the scan's three stacked cards about every 0.3 mm: a hundred or so along an
+// upper lid; the lower lid half as many); each leans and curls by its own
+// random amounts, is 0.75 to 1 of the card long (lower 0.5 to 0.75), and
+// tapers from about 0.1 mm at the root to
+// nothing at its tip (Na et al. 2006: lash diameter ~0.1 mm), so it is one
+// unbroken, thinning stroke, anti-aliased with the pixel's size in s (`aa`).
+float lash_hash(float x, float k) { return fract(sin(x * 12.9898 + k * 78.233) * 43758.5453); }
+// x: the coverage (opacity) at st; y: 1 where a strand passes through the
+// pixel (the mask's lash). A strand is never drawn thinner than about a
+// pixel: narrower, it keeps a pixel's width and fades (opacity scaled by its
+// true width over the drawn one), so it never breaks into dots between pixel
+// centres; the mask takes it while that fade is above a fifth.
+vec2 lash_coverage(vec2 st, vec2 aa2) {
+  // s > 0 is the upper lid (above the eye's axis), s < 0 the lower: lower
+  // lashes are fewer and shorter (about half as many, half as long).
+  bool upper = st.x > 0.0;
+  float spacing = upper ? 0.85 : 1.7;   // per card; scanned heads stack about three
+  float s = st.x, t = clamp(st.y, 0.0, 1.0);
+  float cell = floor(s / spacing);
+  float alpha = 0.0, hit = 0.0;
+  for (int k = -1; k <= 1; ++k) {
+    float c = cell + float(k);
+    float root = (c + 0.15 + 0.7 * lash_hash(c, 1.0)) * spacing;
+    float len = (upper ? 0.75 : 0.5) + 0.25 * lash_hash(c, 2.0);
+    float lean = (lash_hash(c, 3.0) - 0.5) * 0.6;          // mm of sideways lean at the tip
+    float curl = (lash_hash(c, 4.0) - 0.5) * 0.5;          // mm of bend, quadratic in t
+    float u = t / len;                                       // 0 root .. 1 tip of this strand
+    if (u > 1.0) continue;
+    float centre = root + lean * u + curl * u * u;
+    // a pixel's extent across the strand: its size in s, plus how far the
+    // strand's centre moves within it (a card seen edge-on packs much of a
+    // strand's length into one pixel)
+    float aa = aa2.x + abs((lean + 2.0 * curl * u) / len) * aa2.y;
+    float half_width = 0.045 * pow(1.0 - u, 0.6) * (0.8 + 0.4 * lash_hash(c, 5.0));
+    float drawn = max(half_width, 0.6 * aa);
+    float fade = half_width / drawn;
+    float g = 1.0 - smoothstep(drawn - 0.5 * aa, drawn + 0.5 * aa, abs(s - centre));
+    alpha = max(alpha, g * fade);
+    hit = max(hit, step(0.5, g) * step(0.2, fade));
+  }
+  return vec2(alpha, hit);
+}
+)";
+
+const char* const mask_fragment = R"(
 in vec3 v_position;
 in vec3 v_normal;
 in vec2 v_uv;
 out vec4 o_colour;
 uniform int u_label;
 uniform int u_interior;
+uniform int u_lash_card;  // 1 while lash cards are drawn: their strands only
 uniform vec3 u_eye_centre[2];
 uniform vec3 u_eye_axis[2];
 uniform float u_iris_radius[2];
@@ -368,6 +411,7 @@ void main() {
     float along = dot(rel, u_eye_axis[e]);
     if (along > 0.0 && length(rel - along * u_eye_axis[e]) < u_iris_radius[e] - 0.05) discard;
   }
+  if (u_lash_card == 1 && lash_coverage(v_uv, max(fwidth(v_uv), vec2(1e-4))).y < 0.5) discard;
   int label = u_label;
   if (u_label == 4 && u_interior == 0) {  // a pupil part: iris outside the drawn pupil, as in the shaded pass
     vec3 p = v_position;
@@ -415,6 +459,7 @@ std::string mesh_source(int kind, bool high, bool vertex_stage) {
   std::string s = "#version 330 core\n#define KIND " + std::to_string(kind) + "\n#define HIGH " + (high ? "1" : "0") +
                   "\n#define VERTEX_LIT " + (vertex_lit ? "1" : "0") + "\n";
   s += mesh_common;
+  if (!vertex_stage) s += lash_strands;
   s += vertex_stage ? mesh_vertex : mesh_fragment;
   return s;
 }

@@ -18,7 +18,10 @@ extern const char* const mesh_fragment;
 // (-1: the mask pass), HIGH (quality high) and VERTEX_LIT (fast quality's
 // skin, lit per vertex), mesh_common, then the stage's body.
 std::string mesh_source(int kind, bool high, bool vertex_stage);
-// Mask fragment shader: writes u_label / 255.
+// The lash cards' strand coverage (GLSL functions, no #version), shared by
+// the shaded and the mask pass.
+extern const char* const lash_strands;
+// Mask fragment shader body (after "#version 330 core" and lash_strands): writes u_label / 255.
 extern const char* const mask_fragment;
 // Full-screen background gradient (no vertex attributes).
 extern const char* const background_vertex;

@@ -13,21 +13,24 @@ void describe_vertex_layout() {
   glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(6 * sizeof(float)));
 }
 
-std::vector<float> interleave_vertices(const Mesh& mesh) {
+std::vector<float> interleave_vertices(const Mesh& mesh) { return interleave_vertices(mesh, mesh.uvs); }
+
+std::vector<float> interleave_vertices(const Mesh& mesh, const std::vector<Vec2>& uv) {
   const size_t n = mesh.vertex_count();
   std::vector<float> data(n * kFloatsPerVertex, 0.f);
-  const bool uvs = mesh.uvs.size() == n;
+  const bool uvs = uv.size() == n;
   for (size_t i = 0; i < n; ++i) {
     float* d = &data[i * kFloatsPerVertex];
     for (int k = 0; k < 3; ++k) d[k] = mesh.positions[i][k];
     for (int k = 0; k < 3; ++k) d[3 + k] = mesh.normals[i][k];
-    if (uvs) { d[6] = mesh.uvs[i].x(); d[7] = mesh.uvs[i].y(); }
+    if (uvs) { d[6] = uv[i].x(); d[7] = uv[i].y(); }
   }
   return data;
 }
 
 UploadStats upload_vertex_runs(const Mesh& mesh, std::span<const uint32_t> sorted,
-                               const std::vector<Vec3>& rest_normals, std::vector<float>& staging) {
+                               const std::vector<Vec3>& rest_normals, const std::vector<Vec2>& uvs,
+                               std::vector<float>& staging) {
   UploadStats stats;
   const bool normals = mesh.normals.size() == mesh.positions.size();
   const size_t stride = kFloatsPerVertex * sizeof(float);
@@ -46,7 +49,7 @@ UploadStats upload_vertex_runs(const Mesh& mesh, std::span<const uint32_t> sorte
       for (int c = 0; c < 3; ++c) d[c] = mesh.positions[v][c];
       const Vec3& nv = normals ? mesh.normals[v] : rest_normals[v];
       for (int c = 0; c < 3; ++c) d[3 + c] = nv[c];
-      if (mesh.uvs.size() == mesh.positions.size()) { d[6] = mesh.uvs[v].x(); d[7] = mesh.uvs[v].y(); }
+      if (uvs.size() == mesh.positions.size()) { d[6] = uvs[v].x(); d[7] = uvs[v].y(); }
       else { d[6] = d[7] = 0; }
     }
     glBufferSubData(GL_ARRAY_BUFFER, GLintptr(first * stride), GLsizeiptr(n * stride), staging.data());

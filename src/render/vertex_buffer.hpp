@@ -23,12 +23,16 @@ void describe_vertex_layout();
 
 // Every vertex of `mesh` (which has normals) interleaved; UVs 0 when the mesh has none.
 std::vector<float> interleave_vertices(const Mesh& mesh);
+// The same with `uvs` (one per vertex) in place of the mesh's.
+std::vector<float> interleave_vertices(const Mesh& mesh, const std::vector<Vec2>& uvs);
 
 // Sends the positions and normals of the `sorted` vertices (ascending, no
 // repeats, all in range) to the bound GL_ARRAY_BUFFER, one glBufferSubData per
 // contiguous run. `rest_normals` stand in when `mesh` has no normals. `staging`
 // is reused scratch.
+// `uvs` (one per vertex, as set_mesh uploaded them) re-send each run's UVs.
 UploadStats upload_vertex_runs(const Mesh& mesh, std::span<const uint32_t> sorted,
-                               const std::vector<Vec3>& rest_normals, std::vector<float>& staging);
+                               const std::vector<Vec3>& rest_normals, const std::vector<Vec2>& uvs,
+                               std::vector<float>& staging);
 
 }  // namespace palpebra::render
