@@ -398,7 +398,11 @@ void Renderer::draw_scene(const Camera& camera, float aspect) {
   const Vec3 skin = srgb_to_linear(look_.skin_colour), iris = srgb_to_linear(look_.iris_colour);
   std::array<Vec3, 2> centre, axis, eye_up;
   std::array<float, 2> radius, limbus, iris_r, pupil_r;
+  std::array<Vec3, 2> catch_centre;
   for (int e = 0; e < 2; ++e) {
+    const Eyeball& b = m.rig.eyes[e].eyeball;
+    const float behind_apex = std::clamp(b.apex_distance_mm() - b.cornea_radius_mm, 0.f, b.radius_mm);
+    catch_centre[e] = m.eyes[e].centre + behind_apex * b.optical_axis.normalized();
     centre[e] = m.eyes[e].centre;
     axis[e] = m.eyes[e].axis;
     eye_up[e] = m.eyes[e].up;
@@ -431,6 +435,7 @@ void Renderer::draw_scene(const Camera& camera, float aspect) {
     glUniform1fv(m.loc(p, "u_limbus_radius"), 2, limbus.data());
     glUniform1fv(m.loc(p, "u_iris_radius"), 2, iris_r.data());
     glUniform1fv(m.loc(p, "u_pupil_radius"), 2, pupil_r.data());
+    glUniform3fv(m.loc(p, "u_catch_centre"), 2, catch_centre[0].data());
     glUniform1i(m.loc(p, "u_margin_count"), m.margins.count);
     const std::array<MarginFit, 2>& uf = m.margins.upper_fit;
     const std::array<MarginFit, 2>& lf = m.margins.lower_fit;

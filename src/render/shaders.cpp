@@ -49,6 +49,7 @@ uniform float u_limbus_radius[2];
 uniform float u_iris_radius[2];
 uniform float u_pupil_radius[2];
 uniform int u_margin_count;      // 0 when the rig has no margins
+uniform vec3 u_catch_centre[2];  // the corneal centre of curvature at rest (the catch light's sphere)
 uniform int u_interior;          // 1 while the dark globe interiors are drawn (black, label pupil)
 // Each eye's margins as cubics y(t), t = (x - span.x) / span.y (lid_margins.hpp).
 uniform vec4 u_upper_fit[2];
@@ -324,7 +325,16 @@ void main() {
       vec3 env = mix(vec3(0.03, 0.03, 0.035), vec3(0.55, 0.58, 0.62), smoothstep(-0.2, 0.7, r.y));
       // rl^900 and rl^60 as exp(n (rl - 1)) near rl = 1, where they are not tiny
       vec3 rl = vec3(dot(r, u_light_dir[0]), dot(r, u_light_dir[1]), dot(r, u_light_dir[2]));
-      vec3 sharp = exp2(min(rl - 1.0, 0.0) * 1298.4) * step(0.0, rl);
+      // The sharp catch light of the cornea is reflected about a sphere
+      // centred where the cornea's centre of curvature sits with the eye at
+      // rest (u_catch_centre, fixed in the head): it lies where that normal
+      // bisects light and view, a point that does not move however the eye
+      // turns, so it stays put while the iris moves under it (the true
+      // corneal reflex, about the turning cornea, moves about half as far as
+      // the pupil).
+      vec3 rs = KIND == 4 ? reflect(-v, normalize(p - (left ? u_catch_centre[0] : u_catch_centre[1]))) : r;
+      vec3 rls = vec3(dot(rs, u_light_dir[0]), dot(rs, u_light_dir[1]), dot(rs, u_light_dir[2]));
+      vec3 sharp = exp2(min(rls - 1.0, 0.0) * 1298.4) * step(0.0, rls);
       vec3 broad = exp2(min(rl - 1.0, 0.0) * 86.56) * step(0.0, rl);
       vec3 k = 3.0 * sharp + 0.25 * broad;
       vec3 spec = u_light_col[0] * k.x + u_light_col[1] * k.y + u_light_col[2] * k.z;
