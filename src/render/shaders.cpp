@@ -363,7 +363,13 @@ const char* const lash_strands = R"(
 // tapers from about 0.1 mm at the root to
 // nothing at its tip (Na et al. 2006: lash diameter ~0.1 mm), so it is one
 // unbroken, thinning stroke, anti-aliased with the pixel's size in s (`aa`).
-float lash_hash(float x, float k) { return fract(sin(x * 12.9898 + k * 78.233) * 43758.5453); }
+// Per strand randoms without sin() (dear on llvmpipe): one hash of the
+// strand's cell, then cheap fractional stirs of it.
+vec4 lash_random(float cell) {
+  vec4 p = fract(vec4(cell) * vec4(0.1031, 0.1030, 0.0973, 0.1099));
+  p += dot(p, p.wzxy + 33.33);
+  return fract((p.xxyz + p.yzzw) * p.zywx);
+}
 // x: the coverage (opacity) at st; y: 1 where a strand passes through the
 // pixel (the mask's lash). A strand is never drawn thinner than about a
 // pixel: narrower, it keeps a pixel's width and fades (opacity scaled by its
@@ -379,10 +385,11 @@ vec2 lash_coverage(vec2 st, vec2 aa2) {
   float alpha = 0.0, hit = 0.0;
   for (int k = -1; k <= 1; ++k) {
     float c = cell + float(k);
-    float root = (c + 0.15 + 0.7 * lash_hash(c, 1.0)) * spacing;
-    float len = (upper ? 0.75 : 0.5) + 0.25 * lash_hash(c, 2.0);
-    float lean = (lash_hash(c, 3.0) - 0.5) * 0.6;          // mm of sideways lean at the tip
-    float curl = (lash_hash(c, 4.0) - 0.5) * 0.5;          // mm of bend, quadratic in t
+    vec4 h = lash_random(c);
+    float root = (c + 0.15 + 0.7 * h.x) * spacing;
+    float len = (upper ? 0.75 : 0.5) + 0.25 * h.y;
+    float lean = (h.z - 0.5) * 0.6;                          // mm of sideways lean at the tip
+    float curl = (h.w - 0.5) * 0.5;                          // mm of bend, quadratic in t
     float u = t / len;                                       // 0 root .. 1 tip of this strand
     if (u > 1.0) continue;
     float centre = root + lean * u + curl * u * u;
@@ -390,7 +397,7 @@ vec2 lash_coverage(vec2 st, vec2 aa2) {
     // strand's centre moves within it (a card seen edge-on packs much of a
     // strand's length into one pixel)
     float aa = aa2.x + abs((lean + 2.0 * curl * u) / len) * aa2.y;
-    float half_width = 0.045 * pow(1.0 - u, 0.6) * (0.8 + 0.4 * lash_hash(c, 5.0));
+    float half_width = 0.045 * sqrt(1.0 - u) * (0.8 + 0.4 * fract(h.x * 7.0 + h.y));
     float drawn = max(half_width, 0.6 * aa);
     float fade = half_width / drawn;
     float g = 1.0 - smoothstep(drawn - 0.5 * aa, drawn + 0.5 * aa, abs(s - centre));

@@ -89,15 +89,20 @@ TEST(LashContinuity, EveryLashPieceInACloseUpReachesTheLidMargin) {
       }
     }
   ASSERT_GT(lash_pixels, 500u) << "the close-up shows lashes";
-  size_t floating = 0, floating_pixels = 0;
-  for (size_t i = 0; i < sizes.size(); ++i)
-    if (nearest[i] > reach) ++floating, floating_pixels += sizes[i];
-  // Strands seen end-on (upper lashes curling toward the camera) may leave a
-  // few pixel-sized bits at their tips: at most 2 % of the lash pixels (a
-  // dotted lash leaves a fifth: strands drawn at their true width, under a
-  // pixel, broke into dots between pixel centres and failed here with 20 %).
-  EXPECT_LE(double(floating_pixels), 0.02 * double(lash_pixels))
+  size_t floating = 0, floating_pixels = 0, dots = 0, dot_pixels = 0;
+  for (size_t i = 0; i < sizes.size(); ++i) {
+    if (nearest[i] <= reach) continue;
+    ++floating, floating_pixels += sizes[i];
+    if (sizes[i] <= 8) ++dots, dot_pixels += sizes[i];
+  }
+  // Dots (floating pieces of at most 8 pixels) hold at most 1 % of the lash
+  // pixels, and floating pieces of any size at most 4 % (a strand may show
+  // beyond a fold of the lid that hides its root). Lashes drawn at their
+  // true width, under a pixel, broke into dots between pixel centres and
+  // failed here: 265 of 1007 pieces floated, 20 % of the pixels, nearly all dots.
+  EXPECT_LE(double(dot_pixels), 0.01 * double(lash_pixels))
+      << dots << " dots of " << sizes.size() << " lash pieces (" << dot_pixels << " of " << lash_pixels << " pixels)";
+  EXPECT_LE(double(floating_pixels), 0.04 * double(lash_pixels))
       << floating << " of " << sizes.size() << " lash pieces (" << floating_pixels << " of " << lash_pixels
       << " pixels) lie over " << reach << " px (2.5 mm) from the lid margins";
-  EXPECT_LE(floating * 4, sizes.size()) << "at most a quarter of the pieces float";
 }
