@@ -19,7 +19,7 @@ DemoLayout demo_layout(int width, int height) {
   const int gutter = std::max(2, height / 270);
   l.caption_height = height / 12;                            // 90 rows at 1080
   const int panels = height - l.caption_height - gutter;     // the panels' rows
-  const int eye_h = (panels - gutter) / 2;                   // 493 at 1080: 46 % of the frame
+  const int eye_h = (panels - gutter) / 2;                   // 491 at 1080: 45 % of the frame
   const int eye_w = std::min(width / 2, int(std::lround(eye_h * 1.7)));
   const int face_w = width - eye_w - gutter;
   const int base = l.caption_height + gutter;                // GL y of the panels' bottom
