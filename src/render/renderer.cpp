@@ -399,8 +399,10 @@ void Renderer::draw_scene(const Camera& camera, float aspect) {
   std::array<Vec3, 2> centre, axis, eye_up;
   std::array<float, 2> radius, limbus, iris_r, pupil_r;
   std::array<Vec3, 2> catch_centre;
+  std::array<Vec2, 2> cornea;
   for (int e = 0; e < 2; ++e) {
     const Eyeball& b = m.rig.eyes[e].eyeball;
+    cornea[e] = Vec2(b.apex_distance_mm() - b.cornea_radius_mm, b.cornea_radius_mm);
     const float behind_apex = std::clamp(b.apex_distance_mm() - b.cornea_radius_mm, 0.f, b.radius_mm);
     catch_centre[e] = m.eyes[e].centre + behind_apex * b.optical_axis.normalized();
     centre[e] = m.eyes[e].centre;
@@ -436,6 +438,7 @@ void Renderer::draw_scene(const Camera& camera, float aspect) {
     glUniform1fv(m.loc(p, "u_iris_radius"), 2, iris_r.data());
     glUniform1fv(m.loc(p, "u_pupil_radius"), 2, pupil_r.data());
     glUniform3fv(m.loc(p, "u_catch_centre"), 2, catch_centre[0].data());
+    glUniform2fv(m.loc(p, "u_cornea"), 2, cornea[0].data());
     glUniform1i(m.loc(p, "u_margin_count"), m.margins.count);
     const std::array<MarginFit, 2>& uf = m.margins.upper_fit;
     const std::array<MarginFit, 2>& lf = m.margins.lower_fit;

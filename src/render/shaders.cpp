@@ -49,7 +49,8 @@ uniform float u_limbus_radius[2];
 uniform float u_iris_radius[2];
 uniform float u_pupil_radius[2];
 uniform int u_margin_count;      // 0 when the rig has no margins
-uniform vec3 u_catch_centre[2];  // the corneal centre of curvature at rest (the catch light's sphere)
+uniform vec3 u_catch_centre[2];
+uniform vec2 u_cornea[2];        // per eye: the corneal sphere's centre along the axis from the eye's centre, its radius (mm)  // the corneal centre of curvature at rest (the catch light's sphere)
 uniform int u_interior;          // 1 while the dark globe interiors are drawn (black, label pupil)
 // Each eye's margins as cubics y(t), t = (x - span.x) / span.y (lid_margins.hpp).
 uniform vec4 u_upper_fit[2];
@@ -114,6 +115,17 @@ float lid_occlusion(vec3 p, int e) {
     s *= 1.0 - 0.28 * u_lid_shadow * exp2(-d * 1.603);   // exp(-d / 0.9 mm)
   }
   return s;
+}
+
+// How much of the tear meniscus is at p of eye e: 1 on the lower margin,
+// falling off over about 0.25 mm above it; 0 without margins.
+float tear_meniscus(vec3 p, int e) {
+  if (u_margin_count < 2) return 0.0;
+  vec2 ls = e == 0 ? u_lower_span.xy : u_lower_span.zw;
+  float tl = (p.x - ls.x) / ls.y;
+  if (abs(tl) > 0.92) return 0.0;  // thins out toward the corners
+  float d = p.y - cubic(e == 0 ? u_lower_fit[0] : u_lower_fit[1], tl);
+  return d < -0.1 ? 0.0 : exp2(-max(d, 0.0) * 5.77);  // exp(-d / 0.25 mm)
 }
 
 vec3 hemisphere_ambient(vec3 n) {
@@ -183,7 +195,11 @@ vec3 sclera_shading(vec3 p, vec3 n, vec3 v, int e, vec3 axis, vec3 up, vec3 perp
   float s = pow32(max(dot(n, normalize(u_light_dir[0] + v)), 0.0));
   float spec = u_light_col[0].g * 0.35 * s * s * s;
   float occ = lid_occlusion(p, e) * corner;
-  return (albedo * diffuse + vec3(spec)) * occ;
+  // The tear meniscus: a wet, bright rim of tears a few tenths of a
+  // millimetre high along the lower lid's margin on the globe (Johnson &
+  // Murphy 2006: lower meniscus ~0.2-0.3 mm), catching the key light.
+  float meniscus = tear_meniscus(p, e);
+  return (albedo * diffuse + vec3(spec)) * occ + meniscus * (0.22 * u_light_col[0] + vec3(0.04));
 }
 
 
@@ -279,6 +295,34 @@ void main() {
     } else if (KIND == 2 || KIND == 3) {
       // Iris: radial fibres about the line of sight; black pupil inside.
       float pr = left ? u_pupil_radius[0] : u_pupil_radius[1];
+#if HIGH
+      if (u_interior == 0) {
+        // Depth behind a refracting cornea: the camera sees this point of the
+        // iris's plane through the cornea, which bends the ray (aqueous and
+        // cornea n = 1.336-1.376; 1.376 here, Le Grand's schematic eye).
+        // Follow the ray from the camera toward p into the corneal sphere
+        // (centre u_cornea.x along the axis, radius u_cornea.y), refract it,
+        // and take the pattern where it meets the plane through p across the
+        // axis: seen from the side the iris shifts toward the viewer and the
+        // pupil looks larger (the entrance pupil, about 1.13x).
+        vec2 cor = left ? u_cornea[0] : u_cornea[1];
+        vec3 cc = u_eye_centre[e] + cor.x * axis;
+        vec3 dir = -v;
+        vec3 oc = u_camera - cc;
+        float b = dot(oc, dir), c = dot(oc, oc) - cor.y * cor.y;
+        float disc = b * b - c;
+        if (disc > 0.0 && cor.y > 0.0) {
+          vec3 q = u_camera + (-b - sqrt(disc)) * dir;
+          vec3 rd = refract(dir, normalize(q - cc), 1.0 / 1.376);
+          float denom = dot(rd, axis);
+          if (dot(q - u_eye_centre[e], axis) > along && abs(denom) > 1e-3) {
+            vec3 pr3 = q + ((along - dot(q - u_eye_centre[e], axis)) / denom) * rd;
+            perp = (pr3 - u_eye_centre[e]) - along * axis;
+            rho = length(perp);
+          }
+        }
+      }
+#endif
       vec3 right = cross(up, axis);
       float phi = atan(dot(perp, right), dot(perp, up)) / (2.0 * PI) + 0.5;
       float t = clamp((rho - pr) / max(iris_r - pr, 1e-3), 0.0, 1.0);
@@ -338,6 +382,8 @@ void main() {
       vec3 broad = exp2(min(rl - 1.0, 0.0) * 86.56) * step(0.0, rl);
       vec3 k = 3.0 * sharp + 0.25 * broad;
       vec3 spec = u_light_col[0] * k.x + u_light_col[1] * k.y + u_light_col[2] * k.z;
+      // the tear meniscus runs on over the cornea
+      if (KIND == 4) spec += tear_meniscus(p, e) * (0.22 * u_light_col[0] + vec3(0.04));
       float occ = lid_occlusion(p, e);
       spec *= occ;
       env *= occ;
