@@ -78,6 +78,7 @@ void add_demo_command(CLI::App& app, Runner& run) {
   add_head_options(*sub, o->head);
   o->render.size = "1920x1080";
   add_render_options(*sub, o->render, "face");
+  sub->remove_option(sub->get_option("--camera"));  // the demo's frame has its own views (demo_frame.hpp)
   sub->add_option("--duration", o->duration_s, "seconds (the script's segments after it are left out)")
       ->capture_default_str()
       ->check(CLI::Range(0.1, 600.0));

@@ -57,8 +57,8 @@ std::optional<int> parse_viewer_options(int argc, char** argv, App& app, ViewerO
   cli.add_option("--size", size, "window size WxH");
   std::string quality = "fast";
   cli.add_option("--quality", quality,
-                 "fast (no anti-aliasing, skin lit per vertex: >= 30 fps at 1280x720 on 2 cores with llvmpipe) or "
-                 "high (every shading term per pixel, 4x anti-aliasing)")
+                 "fast (no anti-aliasing, skin lit per vertex: about 29 ms of CPU a frame at 1280x720 with llvmpipe) "
+                 "or high (every shading term per pixel, 4x anti-aliasing)")
       ->capture_default_str()
       ->check(CLI::IsMember({"fast", "high"}));
   cli.add_option("--frames", o.frames, "run this many frames, then exit (with --screenshot)")->check(CLI::NonNegativeNumber);
