@@ -214,7 +214,7 @@ Result<DatasetFrame> FrameRenderer::render(const dataset::SampleVariation& v, co
   renderer_.set_lighting(render::key_fill_rim(float(l.key_azimuth_deg), float(l.key_elevation_deg),
                                               (dataset::key_light_colour(l.key_warmth) * l.key_intensity).cast<float>(),
                                               float(l.fill_intensity), float(l.rim_intensity)));
-  renderer_.set_pupil_radii({float(0.5 * pupil_mm[0]), float(0.5 * pupil_mm[1])});
+  renderer_.set_pupil_diameters({float(pupil_mm[0]), float(pupil_mm[1])});
   const std::array<render::DrawnEye, 2> drawn = renderer_.drawn_eyes();
 
   const float aspect = float(renderer_.width()) / float(renderer_.height());

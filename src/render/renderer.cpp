@@ -19,6 +19,7 @@
 #include "gl_program.hpp"
 #include "globe_interior.hpp"
 #include "lash_cards.hpp"
+#include "lash_strands.hpp"
 #include "lid_margins.hpp"
 #include "palpebra/eyes/eye_pose.hpp"
 #include "palpebra/render/gl_context.hpp"
@@ -31,6 +32,9 @@
 
 namespace palpebra::render {
 namespace {
+
+// The smallest pupil radius drawn (mm): set_pupil_diameters clamps to it.
+constexpr float kMinPupilRadiusMm = 0.5f;
 
 Vec3 srgb_to_linear(const Vec3& c) {
   return Vec3(std::pow(c.x(), 2.2f), std::pow(c.y(), 2.2f), std::pow(c.z(), 2.2f));
@@ -52,6 +56,7 @@ struct Renderer::Impl {
   std::vector<float> staging;
   std::vector<uint32_t> sorted_scratch;  // update_vertices' copy of a list that came unsorted
   std::vector<Vec3> normals;  // as uploaded by set_mesh: used when an update's mesh has none
+  std::vector<Vec2> uvs;      // as uploaded by set_mesh (lash cards' in strand coordinates, lash_strands.hpp)
   LidMarginSamples margins;
   // The eye-local shapes (shape_buffer.hpp), each posed by a per-eye model matrix.
   GLuint cap_vao = 0, cap_vbo = 0, cap_ebo = 0;
@@ -64,13 +69,15 @@ struct Renderer::Impl {
   // A black disc closing a whole-globe iris's own pupil hole (pupil_plug.hpp).
   std::array<ShapeRange, 2> plug{};
   std::array<PupilPlug, 2> plug_size{};
-  std::array<float, 2> measured_pupil{1.75f, 1.75f};  // set_mesh's pupil radii (set_pupil_radii's floor)
+  // The pupils as measured on the mesh, and as set_pupil_diameters asks (<= 0: measured).
+  std::array<float, 2> mesh_pupil_radius{}, pupil_diameter{};
 
   GLint loc(GLuint program, const char* name) const { return glGetUniformLocation(program, name); }
 
   // set_mesh's steps.
   size_t upload_mesh(const Mesh& mesh);
   void set_eye_shading(const Mesh& mesh);
+  void apply_pupils();
   void build_eye_shapes(const Mesh& mesh);
 };
 
@@ -86,10 +93,12 @@ Eigen::Matrix4f eye_model(const EyeShade& es) {
   return model;
 }
 
-// Draws the dark globe interiors, and the plugs of whole-globe irises' pupil
-// holes, with `program` (which has u_model).
-void draw_interiors(Renderer::Impl& m, GLuint program) {
+// Draws the dark globe interiors with `program`, and the plugs of whole-globe
+// irises' pupil holes with `plug_program` (both have u_model; the plug is
+// shaded as iris, so a pupil narrower than the scan's hole shows iris there).
+void draw_interiors(Renderer::Impl& m, GLuint program, GLuint plug_program, const std::function<void()>& before_plugs) {
   glBindVertexArray(m.cap_vao);
+  glUniform1i(glGetUniformLocation(program, "u_interior"), 1);
   for (int e = 0; e < 2; ++e) {
     const ShapeRange& r = m.interior[e];
     if (r.count == 0) continue;
@@ -100,6 +109,9 @@ void draw_interiors(Renderer::Impl& m, GLuint program) {
     glDrawElementsBaseVertex(GL_TRIANGLES, r.count, GL_UNSIGNED_INT, reinterpret_cast<void*>(size_t(r.first) * 4),
                              r.base);
   }
+  glUniform1i(glGetUniformLocation(program, "u_interior"), 0);
+  before_plugs();
+  program = plug_program;
   for (int e = 0; e < 2; ++e) {
     const ShapeRange& r = m.plug[e];
     if (r.count == 0) continue;
@@ -114,6 +126,21 @@ void draw_interiors(Renderer::Impl& m, GLuint program) {
   glBindVertexArray(m.vao);
 }
 }  // namespace
+
+const char* quality_name(Quality q) { return q == Quality::fast ? "fast" : "high"; }
+
+Result<Quality> parse_quality(std::string_view text) {
+  if (text == "fast") return Quality::fast;
+  if (text == "high") return Quality::high;
+  return Error{"quality '" + std::string(text) + "': expected fast or high"};
+}
+
+RendererOptions renderer_options(Quality q, bool still) {
+  RendererOptions o;
+  o.quality = q;
+  o.msaa_samples = q == Quality::high && still ? 4 : 1;
+  return o;
+}
 
 Result<std::unique_ptr<Renderer>> Renderer::create_headless(int width, int height, const RendererOptions& options) {
   auto ctx = GlContext::create_headless();
@@ -141,16 +168,20 @@ Result<void> Renderer::init(int width, int height, const RendererOptions& option
     return Error{std::string("renderer: OpenGL 3.3 core is needed, the context is ") + version};
   impl_ = std::make_unique<Impl>();
   look_ = options.look;
+  quality_ = options.quality;
   GLint max_samples = 1;
   glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
   impl_->samples = std::clamp(options.msaa_samples, 1, std::max(1, max_samples));
+  const bool high = quality_ == Quality::high;
   for (int k = 0; k < shaders::shade_kind_count; ++k) {
-    const std::string fs = "#version 330 core\n#define KIND " + std::to_string(k) + "\n" + shaders::mesh_fragment;
-    auto mp = link_program(shaders::mesh_vertex, fs.c_str(), ("mesh kind " + std::to_string(k)).c_str());
+    const std::string vs = shaders::mesh_source(k, high, true), fs = shaders::mesh_source(k, high, false);
+    auto mp = link_program(vs.c_str(), fs.c_str(), ("mesh kind " + std::to_string(k)).c_str());
     if (!mp) return mp.error();
     impl_->mesh_programs[size_t(k)] = *mp;
   }
-  auto kp = link_program(shaders::mesh_vertex, shaders::mask_fragment, "mask");
+  const std::string mask_vs = shaders::mesh_source(-1, false, true);
+  const std::string mask_fs = std::string("#version 330 core\n") + shaders::lash_strands + shaders::mask_fragment;
+  auto kp = link_program(mask_vs.c_str(), mask_fs.c_str(), "mask");
   if (!kp) return kp.error();
   impl_->mask_program = *kp;
   auto bp = link_program(shaders::background_vertex, shaders::background_fragment, "background");
@@ -224,6 +255,13 @@ Result<void> Renderer::set_mesh(const Mesh& input, const HeadRig& rig) {
   const size_t bytes = m.upload_mesh(*mesh);
   m.set_eye_shading(*mesh);
   mark_lash_cards(*mesh, m.parts);
+  m.uvs = mesh->uvs;
+  set_lash_card_coordinates(*mesh, m.parts, m.eyes, m.uvs);
+  {
+    const std::vector<float> data = interleave_vertices(*mesh, m.uvs);
+    glBindBuffer(GL_ARRAY_BUFFER, m.vbo);
+    glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(data.size() * sizeof(float)), data.data());
+  }
   m.build_eye_shapes(*mesh);
   sample_lid_margins(*mesh, m.rig, m.margins);
   m.has_mesh = true;
@@ -254,8 +292,23 @@ void Renderer::Impl::set_eye_shading(const Mesh& mesh) {
   for (int e = 0; e < 2; ++e) {
     eyes[e] = shading[e].shade;
     plug_size[e] = shading[e].plug;
-    measured_pupil[e] = eyes[e].pupil_radius;
+    mesh_pupil_radius[e] = eyes[e].pupil_radius;
   }
+  apply_pupils();
+}
+
+void Renderer::Impl::apply_pupils() {
+  for (int e = 0; e < 2; ++e) {
+    const float d = pupil_diameter[e];
+    eyes[e].pupil_radius =
+        d > 0 ? std::clamp(0.5f * d, kMinPupilRadiusMm, std::max(kMinPupilRadiusMm, eyes[e].iris_radius - 0.5f))
+              : mesh_pupil_radius[e];
+  }
+}
+
+void Renderer::set_pupil_diameters(const std::array<float, 2>& diameter_mm) {
+  impl_->pupil_diameter = diameter_mm;
+  impl_->apply_pupils();
 }
 
 // The eye-local shapes, in one buffer: the synthetic corneal caps of eyes
@@ -296,7 +349,7 @@ Result<void> Renderer::update_vertices(const Mesh& mesh, std::span<const uint32_
     return Error{"renderer: update_vertices: vertex " + std::to_string(sorted.back()) + " out of range (mesh has " +
                  std::to_string(m.vertex_count) + ")"};
   glBindBuffer(GL_ARRAY_BUFFER, m.vbo);
-  upload_ = upload_vertex_runs(mesh, sorted, m.normals, m.staging);
+  upload_ = upload_vertex_runs(mesh, sorted, m.normals, m.uvs, m.staging);
   sample_lid_margins(mesh, m.rig, m.margins);
   return {};
 }
@@ -310,31 +363,36 @@ void Renderer::set_eye_gaze(const Gaze& gaze) {
   }
 }
 
-void Renderer::set_pupil_radii(const std::array<float, 2>& radius_mm) {
-  for (int e = 0; e < 2; ++e) impl_->eyes[e].pupil_radius = std::max(radius_mm[e], impl_->measured_pupil[e]);
-}
-
 std::array<DrawnEye, 2> Renderer::drawn_eyes() const {
   std::array<DrawnEye, 2> out;
   for (int e = 0; e < 2; ++e) {
     const EyeShade& s = impl_->eyes[e];
-    out[e] = {s.centre, s.axis, s.up, s.radius, s.limbus_radius, s.iris_radius, s.pupil_radius, impl_->measured_pupil[e]};
+    out[e] = {s.centre, s.axis, s.up, s.radius, s.limbus_radius, s.iris_radius, s.pupil_radius, kMinPupilRadiusMm};
   }
   return out;
 }
 
 void Renderer::draw_scene(const Camera& camera, float aspect) {
   Impl& m = *impl_;
-  glDisable(GL_DEPTH_TEST);
-  glDepthMask(GL_FALSE);
+  // The background gradient is drawn after the opaque parts, at the far
+  // plane, so the depth test rejects it early wherever the head covers it
+  // (in a close-up, nearly everywhere).
+  auto background = [&] {
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LEQUAL);
+    glDepthMask(GL_FALSE);
+    glDisable(GL_BLEND);
+    glUseProgram(m.background_program);
+    glUniform3fv(m.loc(m.background_program, "u_top"), 1, look_.background_top.data());
+    glUniform3fv(m.loc(m.background_program, "u_bottom"), 1, look_.background_bottom.data());
+    glBindVertexArray(m.empty_vao);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+  };
+  if (!m.has_mesh) {
+    background();
+    return;
+  }
   glDisable(GL_BLEND);
-  glUseProgram(m.background_program);
-  glUniform3fv(m.loc(m.background_program, "u_top"), 1, look_.background_top.data());
-  glUniform3fv(m.loc(m.background_program, "u_bottom"), 1, look_.background_bottom.data());
-  glBindVertexArray(m.empty_vao);
-  glDrawArrays(GL_TRIANGLES, 0, 3);
-  if (!m.has_mesh) return;
-
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glDepthMask(GL_TRUE);
@@ -359,7 +417,13 @@ void Renderer::draw_scene(const Camera& camera, float aspect) {
   const Vec3 skin = srgb_to_linear(look_.skin_colour), iris = srgb_to_linear(look_.iris_colour);
   std::array<Vec3, 2> centre, axis, eye_up;
   std::array<float, 2> radius, limbus, iris_r, pupil_r;
+  std::array<Vec3, 2> catch_centre;
+  std::array<Vec2, 2> cornea;
   for (int e = 0; e < 2; ++e) {
+    const Eyeball& b = m.rig.eyes[e].eyeball;
+    cornea[e] = Vec2(b.apex_distance_mm() - b.cornea_radius_mm, b.cornea_radius_mm);
+    const float behind_apex = std::clamp(b.apex_distance_mm() - b.cornea_radius_mm, 0.f, b.radius_mm);
+    catch_centre[e] = m.eyes[e].centre + behind_apex * b.optical_axis.normalized();
     centre[e] = m.eyes[e].centre;
     axis[e] = m.eyes[e].axis;
     eye_up[e] = m.eyes[e].up;
@@ -392,9 +456,18 @@ void Renderer::draw_scene(const Camera& camera, float aspect) {
     glUniform1fv(m.loc(p, "u_limbus_radius"), 2, limbus.data());
     glUniform1fv(m.loc(p, "u_iris_radius"), 2, iris_r.data());
     glUniform1fv(m.loc(p, "u_pupil_radius"), 2, pupil_r.data());
+    glUniform3fv(m.loc(p, "u_catch_centre"), 2, catch_centre[0].data());
+    glUniform2fv(m.loc(p, "u_cornea"), 2, cornea[0].data());
     glUniform1i(m.loc(p, "u_margin_count"), m.margins.count);
-    glUniform3fv(m.loc(p, "u_upper"), 2 * shaders::kMarginSamples, m.margins.upper[0].data());
-    glUniform3fv(m.loc(p, "u_lower"), 2 * shaders::kMarginSamples, m.margins.lower[0].data());
+    const std::array<MarginFit, 2>& uf = m.margins.upper_fit;
+    const std::array<MarginFit, 2>& lf = m.margins.lower_fit;
+    const std::array<Eigen::Vector4f, 2> upper_fit{uf[0].coeff, uf[1].coeff}, lower_fit{lf[0].coeff, lf[1].coeff};
+    const Eigen::Vector4f upper_span(uf[0].centre_x, uf[0].half_width, uf[1].centre_x, uf[1].half_width);
+    const Eigen::Vector4f lower_span(lf[0].centre_x, lf[0].half_width, lf[1].centre_x, lf[1].half_width);
+    glUniform4fv(m.loc(p, "u_upper_fit"), 2, upper_fit[0].data());
+    glUniform4fv(m.loc(p, "u_lower_fit"), 2, lower_fit[0].data());
+    glUniform4fv(m.loc(p, "u_upper_span"), 1, upper_span.data());
+    glUniform4fv(m.loc(p, "u_lower_span"), 1, lower_span.data());
   };
   glBindVertexArray(m.vao);
   for (const PartDraw& d : m.parts) {
@@ -403,8 +476,11 @@ void Renderer::draw_scene(const Camera& camera, float aspect) {
     glDrawElements(GL_TRIANGLES, GLsizei(d.count), GL_UNSIGNED_INT, reinterpret_cast<void*>(size_t(d.first) * 4));
   }
   use(shaders::shade_pupil);
-  draw_interiors(m, m.mesh_programs[shaders::shade_pupil]);
+  draw_interiors(m, m.mesh_programs[shaders::shade_pupil], m.mesh_programs[shaders::shade_iris],
+                 [&] { use(shaders::shade_iris); });
   glUniformMatrix4fv(m.loc(m.mesh_programs[shaders::shade_pupil], "u_model"), 1, GL_FALSE, identity.data());
+  glUniformMatrix4fv(m.loc(m.mesh_programs[shaders::shade_iris], "u_model"), 1, GL_FALSE, identity.data());
+  background();
   // Clear layers last, blended (premultiplied alpha), without writing depth.
   glEnable(GL_BLEND);
   glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
@@ -455,6 +531,48 @@ Image Renderer::render(const Camera& camera) {
   return read_back(m.resolved.fbo, width_, height_, GL_RGB, 3);
 }
 
+Image Renderer::render_views(std::span<const View> views) {
+  if (context_) (void)context_->make_current();
+  Impl& m = *impl_;
+  const GLuint target = m.samples > 1 ? m.msaa.fbo : m.resolved.fbo;
+  glBindFramebuffer(GL_FRAMEBUFFER, target);
+  glViewport(0, 0, width_, height_);
+  glClearColor(0, 0, 0, 1);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_SCISSOR_TEST);
+  for (const View& v : views) {
+    glViewport(v.viewport.x, v.viewport.y, v.viewport.width, v.viewport.height);
+    glScissor(v.viewport.x, v.viewport.y, v.viewport.width, v.viewport.height);
+    draw_scene(v.camera, float(v.viewport.width) / float(std::max(v.viewport.height, 1)));
+  }
+  glDisable(GL_SCISSOR_TEST);
+  if (m.samples > 1) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, m.msaa.fbo);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, m.resolved.fbo);
+    glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  return read_back(m.resolved.fbo, width_, height_, GL_RGB, 3);
+}
+
+void Renderer::draw_offscreen(const Camera& camera) {
+  if (context_) (void)context_->make_current();
+  Impl& m = *impl_;
+  const GLuint target = m.samples > 1 ? m.msaa.fbo : m.resolved.fbo;
+  glBindFramebuffer(GL_FRAMEBUFFER, target);
+  glViewport(0, 0, width_, height_);
+  glClearColor(0, 0, 0, 1);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  draw_scene(camera, float(width_) / float(height_));
+  if (m.samples > 1) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, m.msaa.fbo);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, m.resolved.fbo);
+    glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  }
+  glFinish();
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
 Image Renderer::render_mask(const Camera& camera) {
   if (context_) (void)context_->make_current();
   Impl& m = *impl_;
@@ -487,8 +605,17 @@ Image Renderer::render_mask(const Camera& camera) {
       glUniform1i(label, int(d.label));
       glDrawElements(GL_TRIANGLES, GLsizei(d.count), GL_UNSIGNED_INT, reinterpret_cast<void*>(size_t(d.first) * 4));
     }
+    // Lash cards: their strands (where the shaded pass's coverage is at least a half).
+    glUniform1i(m.loc(kp, "u_lash_card"), 1);
+    for (const PartDraw& d : m.parts) {
+      if (d.shade != shaders::shade_lash_card || d.role != Role::transparent || d.count == 0) continue;
+      glUniform1i(label, int(MaskLabel::lashes));
+      glDrawElements(GL_TRIANGLES, GLsizei(d.count), GL_UNSIGNED_INT, reinterpret_cast<void*>(size_t(d.first) * 4));
+    }
+    glUniform1i(m.loc(kp, "u_lash_card"), 0);
     glUniform1i(label, int(MaskLabel::pupil));  // seen through a hole in the eye: the pupil
-    draw_interiors(m, kp);
+    // the plug as iris: pupil inside the pupil radius (the mask shader's rule)
+    draw_interiors(m, kp, kp, [&] { glUniform1i(label, int(MaskLabel::iris)); });
     glBindVertexArray(0);
   }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);

@@ -31,6 +31,7 @@
 #include <memory>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "palpebra/error.hpp"
@@ -54,10 +55,27 @@ struct Look {
   float lid_shadow = 1.0f;                 // 0 turns the lid shadow off, 1 is the default strength
 };
 
+// How much each frame may cost (`--quality fast|high`; docs/rendering.md has
+// the costs measured on llvmpipe):
+//   fast  the viewer's default: no multisampling; the skin lit per vertex
+//         (one wrapped key light, fill and rim as Lambert terms); the eyes per
+//         fragment without the sclera's vessels and with two iris octaves
+//   high  demo's, animate's and render's default: every term per fragment;
+//         4x multisampling for stills, none for video frames (on llvmpipe
+//         4x multisampling costs about 4x a frame)
+enum class Quality { fast, high };
+// "fast" / "high"; parse_quality gives an Error naming the text for anything else.
+const char* quality_name(Quality quality);
+Result<Quality> parse_quality(std::string_view text);
+
 struct RendererOptions {
   int msaa_samples = 4;  // 1 disables multisampling
   Look look;
+  Quality quality = Quality::high;  // the shading terms (msaa_samples stays as set)
 };
+// The options of a quality level: its shading, and its multisampling for a
+// still image (`still`) or for frames of a video or a window.
+RendererOptions renderer_options(Quality quality, bool still = false);
 
 // Where on the current framebuffer draw() paints (pixels, origin bottom-left as in GL).
 struct Viewport {
@@ -68,11 +86,17 @@ struct Viewport {
 // One eye as the renderer draws it (set_mesh measures it, set_eye_gaze turns it):
 // the globe's centre and radius, its current optical axis and up, the limbus,
 // iris and pupil radii about that axis (mm, head frame), and the smallest pupil
-// radius it can draw (the mesh's own pupil).
+// radius it can draw (set_pupil_diameters' floor).
 struct DrawnEye {
   Vec3 centre = Vec3::Zero();
   Vec3 axis = Vec3::UnitZ(), up = Vec3::UnitY();
-  float radius = 12, limbus_radius = 5.75f, iris_radius = 6, pupil_radius = 1.75f, min_pupil_radius = 1.75f;
+  float radius = 12, limbus_radius = 5.75f, iris_radius = 6, pupil_radius = 1.75f, min_pupil_radius = 0.5f;
+};
+
+// One camera drawn into one rectangle of an image (render_views).
+struct View {
+  Camera camera;
+  Viewport viewport;
 };
 
 struct UploadStats {
@@ -110,13 +134,17 @@ class Renderer {
   Result<void> update_vertices(const Mesh& mesh, std::span<const uint32_t> changed);
   // Each eye's line of sight, for the iris pattern, limbus and highlights.
   void set_eye_gaze(const Gaze& gaze);
+  // Each eye's pupil diameter (mm; left then right), e.g. FrameState::pupil_mm
+  // from the pupil model: the drawn pupil and the mask's pupil take it,
+  // clamped to [1, iris diameter - 1 mm], and the iris's fibres stretch
+  // between it and the limbus. A value <= 0 goes back to the pupil measured
+  // on the mesh (set_mesh's default). A scan's own pupil hole wider than the
+  // pupil is closed by iris (the plug is drawn as iris around the pupil).
+  void set_pupil_diameters(const std::array<float, 2>& diameter_mm);
   void set_look(const Look& look) { look_ = look; }
   // The three lights for the next images (lighting.hpp); unset: the default rig.
   void set_lighting(const Lighting& lighting) { lighting_ = lighting; has_lighting_ = true; }
   void clear_lighting() { has_lighting_ = false; }
-  // Each eye's drawn pupil radius (mm), from the next image on, until set_mesh
-  // measures the mesh again; each is kept at least the mesh's own pupil.
-  void set_pupil_radii(const std::array<float, 2>& radius_mm);
   // Both eyes as drawn now (index by Side).
   std::array<DrawnEye, 2> drawn_eyes() const;
   const Look& look() const { return look_; }
@@ -125,8 +153,17 @@ class Renderer {
   Image render(const Camera& camera);
   // Renders the ID/mask pass: a 1-channel image of MaskLabel values (mask_label.hpp).
   Image render_mask(const Camera& camera);
+  // Several views into one offscreen image (each its own rectangle, cleared
+  // to the background, drawn with its camera's aspect), resolved and read back
+  // once: cheaper than one render() per view. Pixels outside every view are black.
+  Image render_views(std::span<const View> views);
   // Draws into the currently bound framebuffer's `viewport` (the viewer's window).
   void draw(const Camera& camera, const Viewport& viewport);
+  // Draws into the offscreen framebuffer (multisampled and resolved as
+  // render() does) and waits until the GPU is done, without reading back: a
+  // viewer frame's drawing cost, for benchmarks.
+  void draw_offscreen(const Camera& camera);
+  Quality quality() const { return quality_; }
 
   // Changes the offscreen size.
   Result<void> resize(int width, int height);
@@ -149,6 +186,7 @@ class Renderer {
   Look look_;
   Lighting lighting_;
   bool has_lighting_ = false;
+  Quality quality_ = Quality::high;
   UploadStats upload_;
 };
 
