@@ -87,7 +87,7 @@ Result<render::Image> render_demo_frame(render::Renderer& r, const EyelidEngine&
                                         const std::string& mode, Mesh& posed, bool first_frame, const DemoLayout& l,
                                         const std::array<render::View, 3>& views) {
   const render::Upload upload = first_frame ? render::Upload::whole_mesh : render::Upload::changed;
-  if (Result<void> ok = render::upload_frame(r, engine, to_lid_state(frame), posed, upload); !ok) return ok.error();
+  if (Result<void> ok = render::upload_frame(r, engine, frame, posed, upload); !ok) return ok.error();
   r.set_pupil_diameters({float(frame.pupil_mm[0]), float(frame.pupil_mm[1])});
   render::Image img = r.render_views(views);
   // Panel labels, and the caption strip.

@@ -255,9 +255,35 @@ void add_morph_targets(BufferBuilder& bb, int head_mesh, const AnimationClip& cl
   }
 }
 
+// The animated nodes: each eye's and each pupil's (-1 where there is none).
+struct SceneNodes {
+  std::array<int, 2> eye{-1, -1}, pupil{-1, -1};
+};
+
+// The pupils: a node per eye at the pupil (on the optical axis, at the corneal
+// apex less the anterior chamber's ~3 mm), a child of the eye's node so that it
+// turns with the eye; its scale is the diameter over kPupilReferenceMm.
+std::array<int, 2> add_pupil_nodes(tinygltf::Model& model, const Head& head, const std::array<int, 2>& eye_node) {
+  std::array<int, 2> pupil_node{-1, -1};
+  for (int e = 0; e < 2; ++e) {
+    if (eye_node[size_t(e)] < 0) continue;
+    const Eyeball& b = head.rig.eyes[size_t(e)].eyeball;
+    const Vec3 at = b.optical_axis.normalized() * std::max(b.apex_distance_mm() - 3.0f, 0.5f * b.radius_mm);
+    tinygltf::Node n;
+    n.name = e == 0 ? "pupil_left" : "pupil_right";
+    n.translation = {at.x() * kMetresPerMm, at.y() * kMetresPerMm, at.z() * kMetresPerMm};
+    n.extras = tinygltf::Value(tinygltf::Value::Object{{"pupil_reference_mm", tinygltf::Value(double(kPupilReferenceMm))}});
+    model.nodes.push_back(n);
+    pupil_node[size_t(e)] = int(model.nodes.size() - 1);
+    model.nodes[size_t(eye_node[size_t(e)])].children.push_back(pupil_node[size_t(e)]);
+  }
+  return pupil_node;
+}
+
 // The scene: a root (node 0) holding the head (node 1) and the eyes at their
-// centres. Returns each eye's node (-1 for an eye without a mesh).
-std::array<int, 2> add_scene(tinygltf::Model& model, const Head& head, int head_mesh, const std::array<int, 2>& eye_mesh) {
+// centres, with the pupils' nodes when the clip carries pupil diameters.
+SceneNodes add_scene(tinygltf::Model& model, const Head& head, int head_mesh, const std::array<int, 2>& eye_mesh,
+                     const AnimationClip& clip) {
   tinygltf::Node root, head_node;
   root.name = "palpebra";
   head_node.name = "head";
@@ -277,27 +303,15 @@ std::array<int, 2> add_scene(tinygltf::Model& model, const Head& head, int head_
     eye_node[size_t(e)] = int(model.nodes.size() - 1);
     model.nodes[0].children.push_back(eye_node[size_t(e)]);
   }
-  // The pupils: a node per eye at the pupil (on the optical axis, at the
-  // corneal apex less the anterior chamber's ~3 mm), turning with the eye.
-  std::array<int, 2> pupil_node{-1, -1};
-  for (int e = 0; e < 2 && !clip.pupil_mm.empty(); ++e) {
-    if (eye_node[size_t(e)] < 0) continue;
-    const Eyeball& b = head.rig.eyes[size_t(e)].eyeball;
-    const Vec3 at = b.optical_axis.normalized() * std::max(b.apex_distance_mm() - 3.0f, 0.5f * b.radius_mm);
-    tinygltf::Node n;
-    n.name = e == 0 ? "pupil_left" : "pupil_right";
-    n.translation = {at.x() * kMetresPerMm, at.y() * kMetresPerMm, at.z() * kMetresPerMm};
-    n.extras = tinygltf::Value(tinygltf::Value::Object{{"pupil_reference_mm", tinygltf::Value(double(kPupilReferenceMm))}});
-    model.nodes.push_back(n);
-    pupil_node[size_t(e)] = int(model.nodes.size() - 1);
-    model.nodes[size_t(eye_node[size_t(e)])].children.push_back(pupil_node[size_t(e)]);
-  }
+  SceneNodes nodes;
+  nodes.eye = eye_node;
+  if (!clip.pupil_mm.empty()) nodes.pupil = add_pupil_nodes(model, head, eye_node);
   tinygltf::Scene scene;
   scene.name = "palpebra";
   scene.nodes.push_back(0);
   model.scenes.push_back(scene);
   model.defaultScene = 0;
-  return eye_node;
+  return nodes;
 }
 
 // One channel of the animation: `output` sampled at the frame times `input`.
@@ -314,8 +328,10 @@ void add_channel(tinygltf::Animation& anim, int input, int output, int node, con
   anim.channels.push_back(ch);
 }
 
-// The animation: each eye node's rotation and the head's morph weights per frame.
-void add_animation(BufferBuilder& bb, const AnimationClip& clip, const std::array<int, 2>& eye_node) {
+// The animation: each eye node's rotation, each pupil node's scale and the
+// head's morph weights per frame.
+void add_animation(BufferBuilder& bb, const AnimationClip& clip, const SceneNodes& nodes) {
+  const std::array<int, 2>& eye_node = nodes.eye;
   const size_t frames = clip.eye_rotations.size();
   const size_t K = clip.basis.deltas.size();
   std::vector<float> times(frames);
@@ -339,20 +355,13 @@ void add_animation(BufferBuilder& bb, const AnimationClip& clip, const std::arra
                 eye_node[size_t(e)], "rotation");
   }
   for (int e = 0; e < 2; ++e) {
-    if (pupil_node[size_t(e)] < 0) continue;
+    if (nodes.pupil[size_t(e)] < 0) continue;
     std::vector<float> sc(frames * 3);
     for (size_t f = 0; f < frames; ++f)
       for (int k = 0; k < 3; ++k) sc[f * 3 + size_t(k)] = clip.pupil_mm[f][size_t(e)] / kPupilReferenceMm;
-    tinygltf::AnimationSampler s;
-    s.input = t_acc;
-    s.output = bb.accessor(bb.view(sc.data(), sc.size() * 4), TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, frames);
-    s.interpolation = "LINEAR";
-    anim.samplers.push_back(s);
-    tinygltf::AnimationChannel ch;
-    ch.sampler = int(anim.samplers.size() - 1);
-    ch.target_node = pupil_node[size_t(e)];
-    ch.target_path = "scale";
-    anim.channels.push_back(ch);
+    add_channel(anim, t_acc,
+                bb.accessor(bb.view(sc.data(), sc.size() * 4), TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, frames),
+                nodes.pupil[size_t(e)], "scale");
   }
   if (K > 0) {
     std::vector<float> w(frames * K);
@@ -381,7 +390,7 @@ Result<void> write_animated_glb(const std::filesystem::path& path, const Head& h
     if (!split.subs[size_t(1 + e)].vertices.empty())
       eye_mesh[size_t(e)] = add_mesh(bb, head.mesh, split.subs[size_t(1 + e)], head.rig.eyes[size_t(e)].eyeball.centre,
                                      e == 0 ? "eye_left" : "eye_right", materials);
-  add_animation(bb, clip, add_scene(model, head, head_mesh, eye_mesh));
+  add_animation(bb, clip, add_scene(model, head, head_mesh, eye_mesh, clip));
   tinygltf::TinyGLTF writer;
   std::ostringstream out;
   if (!writer.WriteGltfSceneToStream(&model, out, false, true))
