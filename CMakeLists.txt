@@ -22,7 +22,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 # --- core library: pure computation (geometry, eyes, head, muscles, lids, behaviour)
 file(GLOB PALPEBRA_CORE_SOURCES CONFIGURE_DEPENDS
   src/geometry/*.cpp src/eyes/*.cpp src/head/*.cpp src/muscles/*.cpp src/lids/*.cpp src/behaviour/*.cpp
-  src/expressions/*.cpp src/evaluation/*.cpp)
+  src/expressions/*.cpp src/evaluation/*.cpp src/shapes/*.cpp)
 add_library(palpebra ${PALPEBRA_CORE_SOURCES})
 add_library(palpebra::palpebra ALIAS palpebra)
 target_include_directories(palpebra PUBLIC

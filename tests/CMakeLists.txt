@@ -38,6 +38,8 @@ palpebra_test_area(lids palpebra palpebra_bench_baselines)
 palpebra_test_area(expressions palpebra_io)
 palpebra_test_area(behaviour palpebra)
 palpebra_test_area(evaluation palpebra)
+# The ARKit shape set, its linear-blend error and clearance (src/shapes).
+palpebra_test_area(shapes palpebra)
 palpebra_test_area(io palpebra_io)
 # The CLI tests read back the PNGs the commands write (palpebra/render/image.hpp).
 palpebra_test_area(cli palpebra_io palpebra_render)
@@ -100,3 +102,10 @@ if(TARGET palpebra_viewer)
     message(STATUS "xvfb-run not found: the viewer test is skipped")
   endif()
 endif()
+
+# Blender (Debian's 3.4, headless) imports `palpebra shapes`' .glb and OBJ
+# folder and checks the shape keys (tests/blender/check_shapes.py). Skipped
+# (exit 77) without Blender unless PALPEBRA_REQUIRE_BLENDER=1 (scripts/test.sh).
+add_test(NAME shapes_blender
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/blender/run_blender_test.sh $<TARGET_FILE:palpebra_cli> ${PROJECT_SOURCE_DIR})
+set_tests_properties(shapes_blender PROPERTIES LABELS blender SKIP_RETURN_CODE 77 TIMEOUT 300)

@@ -25,6 +25,7 @@
 #include "palpebra/head/auto_rig.hpp"
 #include "palpebra/io/atomic_file.hpp"
 #include "palpebra/io/mesh_file.hpp"
+#include "palpebra/shapes/eye_shape_set.hpp"
 #include "palpebra/render/frame_upload.hpp"
 #include "palpebra/render/renderer.hpp"
 #include "soak_jitter.hpp"
@@ -105,6 +106,8 @@ struct BenchRun {
   std::filesystem::path ict_dir;
   std::vector<std::unique_ptr<bench::BenchHead>> heads;
   double auto_rig_ms = -1;
+  // `palpebra shapes`' set of the 14 eye shapes, made per head (palpebra method): name, ms.
+  std::vector<std::pair<std::string, double>> shapes_ms;
   // the export
   double export_s = -1, export_cpu_s = -1, export_clip_s = 60;
   size_t export_frames = 0;
@@ -212,6 +215,28 @@ void time_export(const BenchOptions& o, BenchRun& run) {
   std::error_code ec;
   std::filesystem::remove(glb, ec);
   if (run.export_s < 0) run.notes.push_back("export timing failed");
+}
+
+// The 14 ARKit eye shapes (`palpebra shapes`: one pose per shape, minus
+// rest) made on each head with the palpebra method: the median of 3 (1 with
+// --quick), the engine built beforehand.
+void time_shapes(const BenchOptions& o, BenchRun& run) {
+  for (const auto& hp : run.heads) {
+    const EyelidEngine& engine = hp->engine(LidMethod::palpebra);
+    progress("timing the 14 eye shapes on " + hp->name);
+    size_t count = 0;
+    const double s = median_seconds(
+        [&] {
+          Result<EyeShapeSet> set = make_eye_shape_set(engine, ShapeSetKind::eyes, LookAngles{});
+          count = set ? set->shapes.size() : 0;
+        },
+        o.quick ? 1 : 3);
+    if (count != 14) {
+      run.notes.push_back("eye shapes failed on " + hp->name);
+      continue;
+    }
+    run.shapes_ms.emplace_back(hp->name, 1e3 * s);
+  }
 }
 
 // The per-frame cases, timed together: per head the lid methods and the
@@ -362,6 +387,7 @@ void print_report(const BenchOptions& o, const BenchRun& run) {
               "         no vertex posed on the CPU (for a GPU that skins with the engine's weights)\n");
   std::printf("behaviour engine: %.0fx real time\n", run.behaviour_x);
   if (run.auto_rig_ms >= 0) std::printf("auto-rig (ict): %.1f ms\n", run.auto_rig_ms);
+  for (const auto& [head, ms] : run.shapes_ms) std::printf("eye shapes (%s): the 14 ARKit eye shapes in %.1f ms\n", head.c_str(), ms);
   if (run.export_s >= 0)
     std::printf("export: a %.0f s clip at 60 fps (%zu frames) simulated and written as .glb in %.1f s (%.1f s CPU); "
                 "%zu morph targets, fit %.4f mm RMS, %.4f mm max; %zu poses in %zu pass%s\n",
@@ -436,6 +462,10 @@ bool write_json(const BenchOptions& o, const BenchRun& run) {
                         {"wall_max_over_median", jitter.wall.max_over_median()}};
   }
   if (run.auto_rig_ms >= 0) j["auto_rig"] = {{"head", "ict"}, {"ms", run.auto_rig_ms}};
+  if (!run.shapes_ms.empty()) {
+    j["eye_shapes"] = nlohmann::ordered_json::array();
+    for (const auto& [head, ms] : run.shapes_ms) j["eye_shapes"].push_back({{"head", head}, {"shapes", 14}, {"ms", ms}});
+  }
   if (run.export_s >= 0)
     j["export"] = {{"head", run.heads.front()->name},
                    {"clip_s", run.export_clip_s},
@@ -467,6 +497,7 @@ int run_bench(const BenchOptions& o) {
   if (!check_arguments(o, run)) return 1;
   if (!prepare_heads(o, run)) return 1;
   time_export(o, run);
+  time_shapes(o, run);
   if (!time_frame_cases(o, run)) return 1;
   if (!time_crowds(o, run)) return 1;
   time_soak_jitter(o, run);

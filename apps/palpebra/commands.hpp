@@ -21,5 +21,6 @@ void add_animate_command(CLI::App& app, Runner& run);
 void add_demo_command(CLI::App& app, Runner& run);
 void add_evaluate_command(CLI::App& app, Runner& run);
 void add_bench_command(CLI::App& app, Runner& run);
+void add_shapes_command(CLI::App& app, Runner& run);
 
 }  // namespace palpebra::cli

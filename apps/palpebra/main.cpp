@@ -64,6 +64,7 @@ int main(int argc, char** argv) {
   palpebra::cli::add_demo_command(app, run);
   palpebra::cli::add_evaluate_command(app, run);
   palpebra::cli::add_bench_command(app, run);
+  palpebra::cli::add_shapes_command(app, run);
   if (is_unknown_command(app, requested_command(argc, argv))) return 2;
   try {
     app.parse(argc, argv);

@@ -81,8 +81,22 @@ std::vector<uint32_t> Mesh::vertices_of_part(uint16_t part) const {
   return collect_vertices(*this, [&](size_t f) { return part_of(f) == part; });
 }
 
+Vec2 corner_uv(const Mesh& mesh, size_t f, int c) {
+  if (!mesh.corner_uvs.empty()) return mesh.corner_uvs[3 * f + size_t(c)];
+  if (mesh.uvs.empty()) return Vec2::Zero();
+  return mesh.uvs[mesh.triangles[f][size_t(c)]];
+}
+
 uint32_t append_mesh(Mesh& mesh, const Mesh& other) {
   const uint32_t base = static_cast<uint32_t>(mesh.positions.size());
+  // Per-corner uvs for both when either has them (before the triangles grow).
+  if (!mesh.corner_uvs.empty() || !other.corner_uvs.empty()) {
+    if (mesh.corner_uvs.empty())
+      for (size_t f = 0; f < mesh.triangles.size(); ++f)
+        for (int c = 0; c < 3; ++c) mesh.corner_uvs.push_back(corner_uv(mesh, f, c));
+    for (size_t f = 0; f < other.triangles.size(); ++f)
+      for (int c = 0; c < 3; ++c) mesh.corner_uvs.push_back(corner_uv(other, f, c));
+  }
   const bool had_normals = !mesh.normals.empty() || base == 0;
   const bool had_uvs = !mesh.uvs.empty() || base == 0;
   // Keep optional per-vertex arrays aligned with positions.
@@ -348,6 +362,13 @@ std::string validate_mesh(const Mesh& m) {
   if (!m.uvs.empty() && m.uvs.size() != nv) return "uvs count differs from positions count";
   if (!m.triangle_part.empty() && m.triangle_part.size() != m.triangles.size())
     return "triangle_part count differs from triangle count";
+  if (!m.corner_uvs.empty() && m.corner_uvs.size() != 3 * m.triangles.size())
+    return "corner_uvs count differs from 3 x triangle count";
+  for (size_t i = 0; i < m.corner_uvs.size(); ++i)
+    if (!m.corner_uvs[i].allFinite()) {
+      err << "corner uv " << i << " is not finite";
+      return err.str();
+    }
   for (size_t v = 0; v < nv; ++v)
     if (!m.positions[v].allFinite()) {
       err << "vertex " << v << " has a non-finite coordinate";

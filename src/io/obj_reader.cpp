@@ -244,6 +244,7 @@ class ObjParser {
     for (size_t i = 1; i + 1 < corners_.size(); ++i) {
       mesh_.triangles.push_back({corners_[0].v, corners_[i].v, corners_[i + 1].v});
       mesh_.triangle_part.push_back(part);
+      for (size_t c : {size_t(0), i, i + 1}) corner_vt_.push_back(corners_[c].vt);
     }
   }
 
@@ -260,6 +261,16 @@ class ObjParser {
       mesh_.uvs.assign(nv, Vec2::Zero());
       for (size_t v = 0; v < nv; ++v)
         if (vertex_uv_[v] >= 0) mesh_.uvs[v] = uvs_[static_cast<size_t>(vertex_uv_[v])];
+      // A UV seam: some corner's uv differs from its vertex's first. Then every
+      // corner keeps its own (a corner without vt takes its vertex's uv).
+      bool seam = false;
+      for (size_t i = 0; i < corner_vt_.size() && !seam; ++i)
+        if (corner_vt_[i] >= 0 && uvs_[size_t(corner_vt_[i])] != mesh_.uvs[mesh_.triangles[i / 3][i % 3]]) seam = true;
+      if (seam) {
+        mesh_.corner_uvs.resize(corner_vt_.size());
+        for (size_t i = 0; i < corner_vt_.size(); ++i)
+          mesh_.corner_uvs[i] = corner_vt_[i] >= 0 ? uvs_[size_t(corner_vt_[i])] : mesh_.uvs[mesh_.triangles[i / 3][i % 3]];
+      }
     }
     // File normals when every used vertex has one; otherwise recompute them all.
     bool all_normals = !vertex_normal_.empty();
@@ -298,6 +309,7 @@ class ObjParser {
   std::vector<Vec3> positions_, normals_;
   std::vector<Vec2> uvs_;
   std::vector<int64_t> vertex_uv_, vertex_normal_;
+  std::vector<int64_t> corner_vt_;  // per triangle corner: its vt index, or -1
   std::vector<Corner> corners_;
   std::string material_, group_;
   int current_part_ = -1;

@@ -1,5 +1,6 @@
 // Wavefront OBJ writer: shortest exact float text, one usemtl run per part.
 #include <charconv>
+#include <map>
 #include <string>
 
 #include "palpebra/io/atomic_file.hpp"
@@ -61,8 +62,20 @@ Result<void> write_obj(const Mesh& mesh, std::ostream& out, Units units) {
     put(s, scale == 1.0f ? p.z() : p.z() * scale);
     s += '\n';
   }
+  // With a UV seam, one vt per distinct corner uv (in order of first use).
+  std::vector<uint32_t> corner_vt;
+  std::vector<Vec2> vts;
+  if (uv && !mesh.corner_uvs.empty()) {
+    std::map<std::pair<float, float>, uint32_t> index;
+    corner_vt.reserve(mesh.corner_uvs.size());
+    for (const Vec2& t : mesh.corner_uvs) {
+      auto [it, added] = index.emplace(std::pair{t.x(), t.y()}, uint32_t(vts.size()));
+      if (added) vts.push_back(t);
+      corner_vt.push_back(it->second);
+    }
+  }
   if (uv)
-    for (const Vec2& t : mesh.uvs) {
+    for (const Vec2& t : corner_vt.empty() ? mesh.uvs : vts) {
       s += "vt ";
       put(s, t.x());
       s += ' ';
@@ -88,12 +101,13 @@ Result<void> write_obj(const Mesh& mesh, std::ostream& out, Units units) {
       current = part;
     }
     s += 'f';
-    for (uint32_t v : mesh.triangles[f]) {
+    for (int c = 0; c < 3; ++c) {
+      const uint32_t v = mesh.triangles[f][size_t(c)];
       s += ' ';
       put(s, uint64_t(v) + 1);
       if (uv || nrm) {
         s += '/';
-        if (uv) put(s, uint64_t(v) + 1);
+        if (uv) put(s, uint64_t(corner_vt.empty() ? v : corner_vt[3 * f + size_t(c)]) + 1);
         if (nrm) {
           s += '/';
           put(s, uint64_t(v) + 1);

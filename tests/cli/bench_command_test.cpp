@@ -72,6 +72,15 @@ TEST(BenchCommand, QuickJsonHasTheStableKeysForEveryCase) {
   if (e["passes"] == 1) {
     EXPECT_EQ(e["posed_frames"], 301);
   }
+  // `palpebra shapes`' 14 eye shapes, timed on every head (built-in and ICT).
+  ASSERT_TRUE(j.contains("eye_shapes") && j["eye_shapes"].is_array());
+  std::set<std::string> shaped;
+  for (const auto& s : j["eye_shapes"]) {
+    EXPECT_EQ(s["shapes"], 14);
+    EXPECT_GT(s["ms"].get<double>(), 0) << s["head"];
+    shaped.insert(s["head"].get<std::string>());
+  }
+  EXPECT_EQ(shaped, std::set<std::string>(heads.begin(), heads.end()));
   std::filesystem::remove(json_path);
 }
 

@@ -20,10 +20,13 @@ Mesh keep_triangles(const Mesh& mesh, Keep&& keep) {
   Mesh out = mesh;
   out.triangles.clear();
   out.triangle_part.clear();
+  out.corner_uvs.clear();
   for (size_t f = 0; f < mesh.triangles.size(); ++f)
     if (keep(f)) {
       out.triangles.push_back(mesh.triangles[f]);
       out.triangle_part.push_back(mesh.part_of(f));
+      if (!mesh.corner_uvs.empty())
+        for (int c = 0; c < 3; ++c) out.corner_uvs.push_back(mesh.corner_uvs[3 * f + size_t(c)]);
     }
   return out;
 }

@@ -3,6 +3,8 @@
 //   positions  #V list of vertex positions (mm, head frame)
 //   normals    #V list of unit vertex normals (may be empty until computed)
 //   uvs        #V list of texture coordinates (may be empty)
+//   corner_uvs 3·#F texture coordinates, one per triangle corner, where a vertex
+//              has different uvs in different triangles (a UV seam; empty otherwise)
 //   triangles  #F list of vertex index triples, counter-clockwise seen from outside
 //   triangle_part  #F list of indices into parts (empty: every triangle is part 0)
 //   parts      named parts / material groups
@@ -54,6 +56,13 @@ struct Mesh {
   std::vector<Vec3> positions;
   std::vector<Vec3> normals;
   std::vector<Vec2> uvs;
+  // Texture coordinates per triangle corner (corner c of triangle f at 3f + c),
+  // kept when the file gives some vertex different uvs in different triangles
+  // (a UV seam: OBJ indexes uvs apart from positions); empty otherwise. The
+  // vertices stay welded (seams do not split them, so the lids deform across a
+  // seam as one surface); `uvs` then holds each vertex's first uv. Writers
+  // whose format has one uv per vertex (glTF) split vertices by (position, uv).
+  std::vector<Vec2> corner_uvs;
   std::vector<Triangle> triangles;
   std::vector<uint16_t> triangle_part;
   std::vector<Part> parts;
@@ -70,6 +79,10 @@ struct Mesh {
   // Vertices used by triangles of this part, sorted, unique.
   std::vector<uint32_t> vertices_of_part(uint16_t part) const;
 };
+
+// The uv of corner `c` of triangle `f`: corner_uvs when the mesh has them, else
+// the vertex's uv (zero without uvs).
+Vec2 corner_uv(const Mesh& mesh, size_t f, int c);
 
 // Appends `other` to `mesh`, offsetting indices and merging parts by name.
 // Returns the index of other's first vertex in mesh.

@@ -11,7 +11,9 @@
 //
 // The mesh is welded exactly as the file is: mesh vertex i is the file's `v` number
 // i + 1, so vertex indices match the file (and its blendshape siblings). A vertex's
-// uv is the first `vt` a face uses with it; its normal likewise. When some used
+// uv is the first `vt` a face uses with it; its normal likewise. Where faces give
+// one vertex different uvs (a UV seam), every triangle corner keeps its own in
+// Mesh::corner_uvs (the vertices stay welded). When some used
 // vertex has no `vn`, normals are recomputed (compute_normals).
 //
 // Errors read "<name>:<line>: <what is wrong>, expected <what>".
@@ -38,7 +40,7 @@ Result<Mesh> read_obj(std::istream& in, const std::string& name, const MeshLoadO
 Result<Mesh> load_obj(const std::filesystem::path& path, const MeshLoadOptions& options = {});
 
 // Writes OBJ text: positions converted from mm to `units`, vt / vn when the mesh
-// has them, one `g` + `usemtl` per run of triangles of one part, faces v/vt/vn.
+// has them (with corner_uvs: one vt per distinct corner uv, in order of first use), one `g` + `usemtl` per run of triangles of one part, faces v/vt/vn.
 // Floats are written in their shortest exact form, so reading back gives the
 // same floats bit for bit (units mm). Fails on an invalid mesh (validate_mesh).
 Result<void> write_obj(const Mesh& mesh, std::ostream& out, Units units = Units::mm);
