@@ -8,6 +8,8 @@
 #   test    demo + the viewer, GoogleTest, Google Benchmark, Xvfb, gnuplot and
 #           the glTF validator: everything `scripts/test.sh` builds and runs
 #   fuzz    clang with libFuzzer and the sanitizer runtimes (scripts/fuzz.sh)
+#   blender Debian's Blender 3.4 (headless), the client the `palpebra shapes`
+#           test imports the shapes into (tests/blender); part of test and all
 #   all     every group above
 # Idempotent: packages already present are skipped, so running it again is cheap.
 set -euo pipefail
@@ -36,16 +38,20 @@ test_packages=(
   nodejs
 )
 fuzz_packages=(clang libclang-rt-14-dev)
+# Blender imports `palpebra shapes`' .glb and OBJ folder in the blender-labelled
+# test (its glTF importer needs numpy; Blender's package already depends on it).
+blender_packages=(blender python3-numpy)
 
 packages=()
 want_validator=0
 for g in "${groups[@]}"; do
   case "$g" in
     demo) packages+=("${demo_packages[@]}") ;;
-    test) packages+=("${demo_packages[@]}" "${test_packages[@]}"); want_validator=1 ;;
+    test) packages+=("${demo_packages[@]}" "${test_packages[@]}" "${blender_packages[@]}"); want_validator=1 ;;
     fuzz) packages+=("${demo_packages[@]}" "${fuzz_packages[@]}") ;;
-    all) packages+=("${demo_packages[@]}" "${test_packages[@]}" "${fuzz_packages[@]}"); want_validator=1 ;;
-    *) echo "install-deps: unknown group '$g'; expected demo, test, fuzz or all" >&2; exit 2 ;;
+    blender) packages+=("${blender_packages[@]}") ;;
+    all) packages+=("${demo_packages[@]}" "${test_packages[@]}" "${fuzz_packages[@]}" "${blender_packages[@]}"); want_validator=1 ;;
+    *) echo "install-deps: unknown group '$g'; expected demo, test, fuzz, blender or all" >&2; exit 2 ;;
   esac
 done
 

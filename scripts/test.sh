@@ -16,6 +16,9 @@ preset=${1:-release}
 # The glTF validation tests fail (rather than skip) when install-deps.sh could
 # not install the Khronos validator into tools/.
 export PALPEBRA_REQUIRE_GLTF_VALIDATOR=${PALPEBRA_REQUIRE_GLTF_VALIDATOR:-1}
+# Likewise the Blender test of `palpebra shapes` (ctest label blender) when
+# install-deps.sh could not install Debian's blender.
+export PALPEBRA_REQUIRE_BLENDER=${PALPEBRA_REQUIRE_BLENDER:-1}
 if [ "$preset" = asan ] && [ -z "${PALPEBRA_ASAN_ALL:-}" ]; then
   export PALPEBRA_TEST_SHORT=${PALPEBRA_TEST_SHORT:-1}
   bash scripts/build.sh asan test_geometry test_eyes test_muscles test_lids test_behaviour test_fuzz test_soak

@@ -67,8 +67,8 @@ ClearanceLift lift_for_clearance(const Head& head, EyeShapeSet& set) {
         auto it = m.find(k);
         return it == m.end() ? Vec3(Vec3::Zero()) : it->second;
       };
+      // (A vertex no shape moves may still be reached by the cornea as the eye turns.)
       const Vec3 bv = get(b, v), dv = get(d, v);
-      if (bv.isZero() && dv.isZero()) continue;
       // The push: outward along the ray from the centre through the deepest
       // unlifted blend (where the push raises the clearance fastest).
       Vec3 n = q0.normalized();

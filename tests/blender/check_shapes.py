@@ -21,7 +21,6 @@ if not hasattr(numpy, "bool"):
     numpy.bool = bool
 
 import bpy  # noqa: E402
-from mathutils import Vector  # noqa: E402
 
 argv = sys.argv[sys.argv.index("--") + 1:]
 glb_path, report_path, obj_folder = argv[0], argv[1], argv[2]
@@ -41,26 +40,30 @@ def clear_scene():
     bpy.ops.object.delete()
 
 
+def world_points(obj, mesh):
+    """The mesh's vertices in world coordinates, as an n x 3 array."""
+    co = numpy.empty(3 * len(mesh.vertices))
+    mesh.vertices.foreach_get("co", co)
+    co = co.reshape(-1, 3)
+    mw = numpy.array(obj.matrix_world)
+    return co @ mw[:3, :3].T + mw[:3, 3]
+
+
 def nearest(obj, head_mm, scale):
     """Index of the vertex of obj's basis nearest a head-frame point (mm).
     Blender is Z-up: head (x, y, z) is Blender (x, -z, y); `scale` is Blender
     units per mm (0.001 for glTF's metres, 1 for the mm OBJ)."""
-    target = Vector((head_mm[0], -head_mm[2], head_mm[1])) * scale
-    mw = obj.matrix_world
-    best, best_d = -1, 1e30
-    for i, v in enumerate(obj.data.vertices):
-        d = (mw @ v.co - target).length
-        if d < best_d:
-            best, best_d = i, d
-    return best, best_d / scale
+    target = numpy.array((head_mm[0], -head_mm[2], head_mm[1])) * scale
+    d = numpy.linalg.norm(world_points(obj, obj.data) - target, axis=1)
+    i = int(numpy.argmin(d))
+    return i, float(d[i]) / scale
 
 
 def evaluated_points(obj):
     dg = bpy.context.evaluated_depsgraph_get()
     ev = obj.evaluated_get(dg)
     mesh = ev.to_mesh()
-    mw = obj.matrix_world
-    pts = [mw @ v.co for v in mesh.vertices]
+    pts = world_points(obj, mesh)
     ev.to_mesh_clear()
     return pts
 
@@ -94,7 +97,7 @@ def run_checks(obj, scale, label):
 
     def lid_z(pts, eye, lid):
         idx, t = probes[(eye, lid)]
-        return probe_point(pts, idx, t).z / scale  # Blender Z is head Y, mm
+        return float(probe_point(pts, idx, t)[2]) / scale  # Blender Z is head Y, mm
 
     set_only(None)
     rest = evaluated_points(obj)
@@ -146,8 +149,9 @@ if neutral is not None:
         if not ok:
             continue
         key = neutral.shape_key_add(name=name)
-        for i, v in enumerate(other.data.vertices):
-            key.data[i].co = v.co
+        co = numpy.empty(3 * len(other.data.vertices))
+        other.data.vertices.foreach_get("co", co)
+        key.data.foreach_set("co", co)
         bpy.data.objects.remove(other)
     run_checks(neutral, 1.0, "obj")
 
