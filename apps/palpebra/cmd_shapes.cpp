@@ -151,6 +151,11 @@ int run_shapes(const ShapesOptions& o) {
     info.method = lid_method_name(*method);
     info.calibration = j["calibration"].get<std::string>();
     info.flip_v = lower_extension(o.head.head) == ".obj";
+    if (!io::is_builtin_head(o.head.head) && !io::is_default_head(o.head.head)) {
+      Result<std::vector<io::SourceMaterial>> materials = io::load_mesh_materials(o.head.head);
+      if (!materials) return fail(materials.error().message);
+      info.materials = std::move(*materials);
+    }
     if (Result<void> w = io::write_shapes_glb(out, *head, *set, info); !w) return fail(w.error().message);
   } else {
     io::ShapesObjSource source;

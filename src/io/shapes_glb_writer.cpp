@@ -280,6 +280,37 @@ Result<std::string> encode_shapes_glb(const Head& head, const EyeShapeSet& set, 
     for (auto& m : model.meshes)
       for (auto& p : m.primitives) p.material = renumber[size_t(p.material)];
   }
+  // The input's own materials and textures, by name.
+  {
+    std::map<std::string, int> image_of;  // encoded bytes -> texture index (each image once)
+    const auto texture = [&](const EncodedImage& img) {
+      auto it = image_of.find(img.bytes);
+      if (it != image_of.end()) return it->second;
+      tinygltf::Image gi;
+      gi.mimeType = img.mime_type;
+      gi.bufferView = gltf_buffer::add_view(model, img.bytes.data(), img.bytes.size());
+      model.images.push_back(gi);
+      tinygltf::Texture t;
+      t.source = int(model.images.size() - 1);
+      model.textures.push_back(t);
+      const int index = int(model.textures.size() - 1);
+      image_of.emplace(img.bytes, index);
+      return index;
+    };
+    for (tinygltf::Material& m : model.materials) {
+      const auto src = std::find_if(info.materials.begin(), info.materials.end(),
+                                    [&](const SourceMaterial& s) { return s.name == m.name; });
+      if (src == info.materials.end()) continue;
+      m.pbrMetallicRoughness.baseColorFactor.assign(src->base_color.begin(), src->base_color.end());
+      m.pbrMetallicRoughness.metallicFactor = src->metallic;
+      m.pbrMetallicRoughness.roughnessFactor = src->roughness;
+      m.alphaMode = src->alpha_mode;
+      if (src->alpha_mode == "MASK") m.alphaCutoff = src->alpha_cutoff;
+      m.doubleSided = src->double_sided;
+      if (src->base_color_texture) m.pbrMetallicRoughness.baseColorTexture.index = texture(*src->base_color_texture);
+      if (src->normal_texture) m.normalTexture.index = texture(*src->normal_texture);
+    }
+  }
 
   tinygltf::Node root, head_node;
   root.name = "palpebra";

@@ -11,6 +11,7 @@
 #include "cli_support.hpp"
 #include "palpebra/io/gltf.hpp"
 #include "palpebra/io/obj.hpp"
+#include <tiny_gltf.h>
 
 namespace palpebra {
 namespace {
@@ -92,6 +93,52 @@ TEST(ShapesCommand, ObjFolderKeepsTheInputsLines) {
   size_t in_folder = 0;
   for (const auto& e : fs::directory_iterator(folder)) in_folder += e.path().extension() == ".obj";
   EXPECT_EQ(in_folder, 15u);
+}
+
+// The head as loaded (issue #19 item 2): an OBJ head's mtllib material keeps
+// its name, its colour and its texture (embedded as the same PNG bytes) in the
+// .glb, which still validates; a texture that is not there is an error naming
+// it, and no file is written.
+TEST(ShapesCommand, ObjMaterialsAndTexturesAreKept) {
+  const fs::path dir = cli_scratch("shapes_textured");
+  fs::remove_all(dir);
+  fs::create_directories(dir / "tex");
+  const fs::path head = dir / "head.obj", out = dir / "shapes.glb";
+  ASSERT_EQ(run_cli("pose --head builtin --out " + shell_quoted(head)).exit_code, 0);
+  const std::string obj = test::slurp(head);
+  { std::ofstream(head, std::ios::binary) << "mtllib head.mtl\n" << obj; }
+  { std::ofstream(dir / "head.mtl") << "newmtl skin\nKd 0.9 0.7 0.6\nmap_Kd tex/skin.png\n"; }
+  const std::string png(
+      "\x89\x50\x4e\x47\x0d\x0a\x1a\x0a\x00\x00\x00\x0d\x49\x48\x44\x52\x00\x00\x00\x01\x00\x00\x00\x01\x08\x02\x00\x00"
+      "\x00\x90\x77\x53\xde\x00\x00\x00\x0c\x49\x44\x41\x54\x78\x9c\x63\x38\x31\xad\x02\x00\x04\x00\x01\xd7\xb8\xd3\x0e"
+      "\x08\x00\x00\x00\x00\x49\x45\x4e\x44\xae\x42\x60\x82",
+      69);
+  { std::ofstream(dir / "tex/skin.png", std::ios::binary) << png; }
+  auto r = run_cli("shapes " + shell_quoted(head) + " --out " + shell_quoted(out));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  tinygltf::TinyGLTF loader;
+  tinygltf::Model m;
+  std::string err, warn;
+  ASSERT_TRUE(loader.LoadBinaryFromFile(&m, &err, &warn, out.string())) << err;
+  const tinygltf::Material* skin = nullptr;
+  for (const auto& mat : m.materials)
+    if (mat.name == "skin") skin = &mat;
+  ASSERT_NE(skin, nullptr);
+  EXPECT_NEAR(skin->pbrMetallicRoughness.baseColorFactor[0], 0.9, 1e-9);
+  EXPECT_NEAR(skin->pbrMetallicRoughness.baseColorFactor[2], 0.6, 1e-9);
+  ASSERT_GE(skin->pbrMetallicRoughness.baseColorTexture.index, 0);
+  ASSERT_EQ(m.images.size(), 1u);
+  EXPECT_EQ(m.images[0].mimeType, "image/png");
+  const auto& view = m.bufferViews[size_t(m.images[0].bufferView)];
+  EXPECT_EQ(std::string(reinterpret_cast<const char*>(m.buffers[0].data.data() + view.byteOffset), view.byteLength), png);
+  expect_valid_gltf(out);
+  // A missing texture: the error names it; no file.
+  fs::remove(out);
+  fs::remove(dir / "tex/skin.png");
+  r = run_cli("shapes " + shell_quoted(head) + " --out " + shell_quoted(out));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("skin.png"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
 }
 
 // Errors (issue #19 item 8): an unknown --set names it and the choices; a head

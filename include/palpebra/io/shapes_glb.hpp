@@ -15,7 +15,8 @@
 // glTF needs one uv per vertex; each copy carries its vertex's deltas, so the
 // targets follow the split. The head mesh's extras.palpebra records the set,
 // the angle of each look shape, the method, the calibration and palpebra's
-// version (ShapesFileInfo). The file passes the Khronos glTF Validator with no
+// version (ShapesFileInfo). Materials are the parts', named as they are, with
+// the input's own parameters and textures where ShapesFileInfo has them. The file passes the Khronos glTF Validator with no
 // errors or warnings.
 #pragma once
 
@@ -24,6 +25,7 @@
 
 #include "palpebra/error.hpp"
 #include "palpebra/head/head_rig.hpp"
+#include "palpebra/io/mesh_materials.hpp"
 #include "palpebra/shapes/eye_shape_set.hpp"
 
 namespace palpebra::io {
@@ -35,6 +37,10 @@ struct ShapesFileInfo {
   // The mesh's uvs have their v axis up (OBJ's convention): written as 1 − v
   // (glTF's v points down). glTF heads' uvs are glTF's already.
   bool flip_v = false;
+  // The input's materials (io/mesh_materials.hpp): a part whose name matches
+  // one gets its colour, alpha, sidedness and textures (embedded as they were
+  // encoded); other parts get a base colour by kind.
+  std::vector<SourceMaterial> materials;
 };
 
 // The file's bytes. Fails on an invalid mesh or a shape out of range.
