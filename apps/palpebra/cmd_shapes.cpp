@@ -15,6 +15,7 @@
 #include "palpebra/lids/lid_measurements.hpp"
 #include "palpebra/shapes/blend_clearance.hpp"
 #include "palpebra/shapes/clearance_lift.hpp"
+#include "palpebra/shapes/correctives.hpp"
 #include "palpebra/shapes/eye_shape_set.hpp"
 #include "palpebra/shapes/linear_blend_error.hpp"
 
@@ -31,6 +32,7 @@ struct ShapesOptions {
   std::string out;
   bool json = false;
   bool no_lift = false;
+  bool no_correctives = false;
 };
 
 int fail(const std::string& m) {
@@ -95,9 +97,13 @@ int run_shapes(const ShapesOptions& o) {
   ClearanceLift lift;
   if (!o.no_lift) lift = lift_for_clearance(*head, *set);
 
-  // The report: computed before anything is written.
-  const LinearBlendError blend = linear_blend_error(*engine, *set);
+  // The report: computed before anything is written. The clearance is of the
+  // base shapes alone; the blend error with and without the correctives.
   const BlendClearance clearance = blink_look_down_clearance(*head, *set);
+  const LinearBlendError base_blend = linear_blend_error(*engine, *set);
+  std::vector<std::string> correctives;
+  if (!o.no_correctives) correctives = add_correctives(*engine, *set);
+  const LinearBlendError blend = correctives.empty() ? base_blend : linear_blend_error(*engine, *set);
   nlohmann::ordered_json j;
   j["head"] = o.head.head;
   j["method"] = lid_method_name(*method);
@@ -131,6 +137,8 @@ int run_shapes(const ShapesOptions& o) {
   }
   j["shapes"] = shapes;
   j["linear_blend"] = {{"in_between", family_json(blend.in_between)}, {"combinations", family_json(blend.combinations)}};
+  j["linear_blend_base_only"] = {{"in_between", family_json(base_blend.in_between)},
+                                 {"combinations", family_json(base_blend.combinations)}};
   j["blink_look_down_clearance"] = {{"min_clearance_mm", clearance.min_clearance_mm},
                                     {"worst_blink", clearance.worst_blink},
                                     {"worst_look_down", clearance.worst_down},
@@ -143,7 +151,7 @@ int run_shapes(const ShapesOptions& o) {
   for (const ClearanceLift::Lifted& l : lift.shapes)
     lj.push_back({{"name", l.name}, {"vertices", l.vertices}, {"max_mm", l.max_mm}, {"rms_mm", l.rms_mm}});
   j["clearance_lift"] = {{"applied", !o.no_lift}, {"shapes", lj}};
-  j["correctives"] = nlohmann::ordered_json::array();  // none are made (docs/shapes.md)
+  j["correctives"] = correctives;
 
   // The file, written atomically (nothing on any error above).
   if (glb) {
@@ -170,7 +178,7 @@ int run_shapes(const ShapesOptions& o) {
   if (o.json) {
     std::printf("%s\n", j.dump(2).c_str());
   } else {
-    std::printf("palpebra shapes: %zu shapes (%s, %s) -> %s\n", set->shapes.size(), shape_set_kind_name(*kind),
+    std::printf("palpebra shapes: %zu shapes (%s, %s) -> %s\n", set->shapes.size() - correctives.size(), shape_set_kind_name(*kind),
                 lid_method_name(*method), o.out.c_str());
     std::printf("  linear blend vs engine, in-between angles: RMS %.3f mm, max %.3f mm (%s)\n", blend.in_between.rms_mm,
                 blend.in_between.max_mm, blend.in_between.worst.c_str());
@@ -181,8 +189,14 @@ int run_shapes(const ShapesOptions& o) {
     for (const ClearanceLift::Lifted& l : lift.shapes)
       std::printf("  clearance lift of %s: %zu vertices, max %.3f mm, RMS %.3f mm\n", l.name.c_str(), l.vertices, l.max_mm,
                   l.rms_mm);
-    if (std::max(blend.in_between.max_mm, blend.combinations.max_mm) > 0.2)
-      std::printf("  note: the linear blend's max exceeds 0.2 mm; palpebra makes no correctives yet (docs/shapes.md)\n");
+    if (!correctives.empty()) {
+      std::printf("  base shapes alone, linear blend vs engine: in-between max %.3f mm, blink x look max %.3f mm\n",
+                  base_blend.in_between.max_mm, base_blend.combinations.max_mm);
+      std::string names;
+      for (const std::string& n : correctives) names += (names.empty() ? "" : ", ") + n;
+      std::printf("  %zu correctives (where the base shapes miss by > 0.2 mm; docs/shapes.md): %s\n", correctives.size(),
+                  names.c_str());
+    }
   }
   return 0;
 }
@@ -208,6 +222,8 @@ void add_shapes_command(CLI::App& app, Runner& run) {
   sub->add_option("--look-out-deg", o->angles.out_deg, "angle of eyeLookOut* (deg, up to 45)")->capture_default_str();
   sub->add_option("--out", o->out, "FILE.glb, or a FOLDER for neutral.obj and one OBJ per shape")->required();
   sub->add_flag("--json", o->json, "print the report as JSON on stdout");
+  sub->add_flag("--no-correctives", o->no_correctives,
+                "write the base shapes only (no in-between or combination correctives)");
   sub->add_flag("--no-lift", o->no_lift,
                 "keep the engine's exact blink and look-down shapes (linear blends of them may then enter the eye)");
   sub->callback([o, &run] { run = [o] { return run_shapes(*o); }; });

@@ -137,6 +137,15 @@ tinygltf::Value info_extras(const EyeShapeSet& set, const ShapesFileInfo& info) 
     t["name"] = tinygltf::Value(s.definition.name);
     t["side"] = tinygltf::Value(std::string(s.definition.side ? side_name(*s.definition.side) : "both"));
     if (s.definition.angle_deg > 0) t["angle_deg"] = number(s.definition.angle_deg);
+    if (!s.definition.drivers.empty()) {
+      // A corrective (shapes/correctives.hpp): what drives its weight.
+      tinygltf::Value::Array drivers;
+      for (const std::string& d : s.definition.drivers) drivers.emplace_back(d);
+      t["drivers"] = tinygltf::Value(drivers);
+      t["weight"] = tinygltf::Value(std::string(s.definition.kind == ShapeDefinition::Kind::in_between
+                                                    ? "max(0, 1 - |2 w - 1|) of its driver's weight w"
+                                                    : "the product of its drivers' weights"));
+    }
     t["vertices"] = number(double(s.vertices.size()));
     targets.emplace_back(std::move(t));
   }

@@ -156,7 +156,7 @@ std::vector<double> arkit_weights(const EyeShapeSet& set, const LidState& state)
   const auto clamp01 = [](double x) { return std::clamp(x, 0.0, 1.0); };
   for (size_t k = 0; k < set.shapes.size(); ++k) {
     const ShapeDefinition& d = set.shapes[k].definition;
-    if (!d.side) continue;
+    if (!d.side || !d.drivers.empty()) continue;
     const Side s = *d.side;
     const EyeAngles& a = state.gaze[s];
     const double nose = s == Side::left ? -1.0 : 1.0;  // the sign of yaw toward the nose
@@ -167,6 +167,20 @@ std::vector<double> arkit_weights(const EyeShapeSet& set, const LidState& state)
       case K::look_in: w[k] = clamp01(nose * a.yaw_deg / d.angle_deg); break;
       case K::look_out: w[k] = clamp01(-nose * a.yaw_deg / d.angle_deg); break;
       default: break;
+    }
+  }
+  // Correctives, from the base weights above.
+  const auto weight_of = [&](const std::string& name) {
+    for (size_t k = 0; k < set.shapes.size(); ++k)
+      if (set.shapes[k].definition.name == name) return w[k];
+    return 0.0;
+  };
+  for (size_t k = 0; k < set.shapes.size(); ++k) {
+    const ShapeDefinition& d = set.shapes[k].definition;
+    if (d.kind == K::in_between && d.drivers.size() == 1) {
+      w[k] = std::max(0.0, 1.0 - std::fabs(2.0 * weight_of(d.drivers[0]) - 1.0));
+    } else if (d.kind == K::combination && d.drivers.size() == 2) {
+      w[k] = weight_of(d.drivers[0]) * weight_of(d.drivers[1]);
     }
   }
   return w;

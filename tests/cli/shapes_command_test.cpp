@@ -35,16 +35,21 @@ void expect_valid_gltf(const fs::path& file) {
   EXPECT_EQ(j["warnings"], 0) << v.output;
 }
 
-// The .glb: 14 ARKit targets read back by name; the report says how far the
-// linear blend is from the engine (finite, >= 0) and that blink x look-down
-// blended from the base shapes stays out of the eye (issue #19 item 5); the
-// Khronos validator reports 0 errors and 0 warnings.
+// The .glb: the 14 ARKit targets and the correctives the report names, read
+// back by name; the report says how far the linear blend is from the engine
+// (finite, >= 0; the correctives lower the combinations' max) and that blink x
+// look-down blended from the base shapes stays out of the eye (issue #19
+// item 5); the Khronos validator reports 0 errors and 0 warnings.
 TEST(ShapesCommand, BuiltinGlbIsValidWithArkitTargetsAndTheReport) {
   const fs::path out = cli_scratch("shapes_builtin.glb");
   const auto r = run_cli("shapes builtin --out " + shell_quoted(out) + " --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
-  ASSERT_EQ(j["shapes"].size(), 14u);
+  const size_t correctives = j["correctives"].size();
+  EXPECT_GT(correctives, 0u);
+  ASSERT_EQ(j["shapes"].size(), 14u + correctives);
+  EXPECT_LT(j["linear_blend"]["combinations"]["max_mm"].get<double>(),
+            j["linear_blend_base_only"]["combinations"]["max_mm"].get<double>());
   EXPECT_GE(j["linear_blend"]["in_between"]["max_mm"].get<double>(), 0.0);
   EXPECT_GE(j["linear_blend"]["combinations"]["rms_mm"].get<double>(), 0.0);
   EXPECT_TRUE(j["blink_look_down_clearance"]["ok"].get<bool>()) << j["blink_look_down_clearance"].dump();
@@ -53,11 +58,13 @@ TEST(ShapesCommand, BuiltinGlbIsValidWithArkitTargetsAndTheReport) {
   ASSERT_TRUE(back) << back.error().message;
   std::set<std::string> names;
   for (const auto& t : back->targets) names.insert(t.name);
-  EXPECT_EQ(names, kEyeShapes);
+  std::set<std::string> expected = kEyeShapes;
+  for (const auto& c : j["correctives"]) expected.insert(c.get<std::string>());
+  EXPECT_EQ(names, expected);
   expect_valid_gltf(out);
 }
 
-// The OBJ folder from an OBJ head: neutral.obj is the input byte for byte (the
+// The OBJ folder from an OBJ head (base shapes only, --no-correctives): neutral.obj is the input byte for byte (the
 // rest positions rewritten in their shortest exact form, as the input already
 // was), and each shape's file differs from the input only on `v` lines, with
 // the same count of them (Blender's and Maya's shape import go by vertex order).
@@ -65,7 +72,7 @@ TEST(ShapesCommand, ObjFolderKeepsTheInputsLines) {
   const fs::path head = cli_scratch("shapes_head.obj"), folder = cli_scratch("shapes_objs");
   fs::remove_all(folder);
   ASSERT_EQ(run_cli("pose --head builtin --out " + shell_quoted(head)).exit_code, 0);
-  const auto r = run_cli("shapes " + shell_quoted(head) + " --out " + shell_quoted(folder));
+  const auto r = run_cli("shapes " + shell_quoted(head) + " --no-correctives --out " + shell_quoted(folder));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string input = test::slurp(head);
   EXPECT_EQ(test::slurp(folder / "neutral.obj"), input);
@@ -169,10 +176,10 @@ TEST(ShapesCommand, ErrorsAndClampingLeaveNoPartialFile) {
 }
 
 // The scanned head (ICT-FaceKit, the default head) with the brow and cheek
-// set: 21 ARKit targets, valid glTF, the scan's 12 parts kept as materials.
+// set and no correctives: exactly 21 ARKit targets, valid glTF, the scan's 12 parts kept as materials.
 TEST(ShapesCommand, ScannedHeadEyesAndBrows) {
   const fs::path out = cli_scratch("shapes_ict.glb");
-  const auto r = run_cli("shapes default --set eyes+brows --out " + shell_quoted(out) + " --json");
+  const auto r = run_cli("shapes default --set eyes+brows --no-correctives --out " + shell_quoted(out) + " --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["shapes"].size(), 21u);

@@ -64,12 +64,19 @@ Result<LookAngles> clamp_look_angles(const LookAngles& angles, const GazeLimits&
 // What a shape is: its ARKit name, the engine state it is the pose of, and,
 // for a look shape, its eye and axis.
 struct ShapeDefinition {
-  enum class Kind { blink, look_up, look_down, look_in, look_out, squint, wide, brow_inner_up, brow_down, brow_outer_up, cheek_squint };
+  enum class Kind {
+    blink, look_up, look_down, look_in, look_out, squint, wide, brow_inner_up, brow_down, brow_outer_up, cheek_squint,
+    in_between,   // a corrective at half its driver's weight (shapes/correctives.hpp)
+    combination,  // a corrective for two drivers at once
+  };
   std::string name;  // ARKit's name, as eyeLookUpLeft
   Kind kind = Kind::blink;
   std::optional<Side> side;  // none: both sides (browInnerUp)
   LidState state;            // the pose the shape is made of
   double angle_deg = 0;      // look shapes: the eye's declared angle (> 0); else 0
+  // Correctives: the shapes whose weights drive this one (one for in_between,
+  // two for combination), by name.
+  std::vector<std::string> drivers;
 };
 
 // The shapes of a set, in ARKit's order: per kind, Left then Right.
@@ -108,6 +115,8 @@ Result<EyeShapeSet> make_eye_shape_set(const EyelidEngine& engine, ShapeSetKind 
 // eyeLookUp (pitch / up_deg), pitch < 0 eyeLookDown, yaw toward the nose
 // eyeLookIn and away eyeLookOut; blink drives eyeBlink; each clamped to [0, 1].
 // One weight per shape of the set, in its order (the shapes no gaze drives get 0).
+// Correctives follow their drivers: an in-between gets max(0, 1 − |2w − 1|) of
+// its driver's weight w (1 at w = 1/2), a combination the product of its two.
 std::vector<double> arkit_weights(const EyeShapeSet& set, const LidState& state);
 
 // Adds sum_k w_k · delta_k to `out`'s positions: with `out` a copy of the rest
