@@ -69,8 +69,21 @@ ClearanceLift lift_for_clearance(const Head& head, EyeShapeSet& set) {
       };
       // (A vertex no shape moves may still be reached by the cornea as the eye turns.)
       const Vec3 bv = get(b, v), dv = get(d, v);
-      // The push: outward along the ray from the centre through the rest position.
-      const Vec3 n = q0.normalized();
+      // The push: outward along the ray from the centre through the deepest
+      // unlifted blend, where the push raises the clearance fastest. (Along
+      // the rest position's ray instead, the upper lid's push would point up
+      // and reopen the closed eye: 1.9 mm on the built-in head.)
+      Vec3 n = q0.normalized();
+      float deepest = 0;
+      for (int i = 0; i <= kSteps; ++i)
+        for (int j = 0; j <= kSteps; ++j) {
+          const Vec3 q = q0 + float(i) / kSteps * bv + float(j) / kSteps * dv;
+          const float c = turned[size_t(j)].signed_distance(q) - rest_depth;
+          if (c < deepest && q.norm() > 0) {
+            deepest = c;
+            n = q.normalized();
+          }
+        }
       float beta = 0, delta = 0;
       for (int round = 0; round < kRounds; ++round) {
         const Vec3 bl = bv + beta * n, dl = dv + delta * n;

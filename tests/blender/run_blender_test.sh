@@ -18,8 +18,9 @@ if ! command -v blender >/dev/null 2>&1; then
 fi
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-"$exe" shapes builtin --out "$work/shapes.glb" --json >"$work/report.json"
-"$exe" shapes builtin --out "$work/obj" >/dev/null
+# The ARKit set alone (--no-correctives): the 14 shape keys, and a cheaper run.
+"$exe" shapes builtin --no-correctives --out "$work/shapes.glb" --json >"$work/report.json"
+"$exe" shapes builtin --no-correctives --out "$work/obj" >/dev/null
 rc=0
 blender -b --factory-startup --python "$src/tests/blender/check_shapes.py" -- \
   "$work/shapes.glb" "$work/report.json" "$work/obj" >"$work/blender.log" 2>&1 || rc=$?

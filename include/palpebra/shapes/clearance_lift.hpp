@@ -8,7 +8,7 @@
 // linearly, takes the upper lid 1.6 mm into the cornea), and blink + look-down
 // closes the lid twice. The lift moves the skin vertices of the clearance set
 // (lid_measurements.hpp) outward, along the ray from the eye's centre through
-// their rest position, in the eyeBlink and eyeLookDown deltas of that eye, by
+// their deepest unlifted blend, in the eyeBlink and eyeLookDown deltas of that eye, by
 // the least amount that makes every blend of the grid of blend_clearance.hpp
 // (blink b, look-down d in 0, 0.1, ..., 1, the globe turned to −d · down_deg)
 // clear the globe, measured as measure_eye measures it:
