@@ -13,6 +13,7 @@
 #include "evaluation_expressions.hpp"
 #include "evaluation_report.hpp"
 #include "evaluation_sections.hpp"
+#include "evaluation_shapes.hpp"
 #include "evaluation_seam.hpp"
 #include "gnuplot.hpp"
 #include "palpebra/io/data_dir.hpp"
@@ -76,7 +77,7 @@ int run_evaluate(const EvaluateOptions& o) {
     }
   } cleanup{stage};
 
-  const long total = 2 + 1 + long(scan_section_steps()) + 1 + 3 + 4 + 1 + 1;
+  const long total = 2 + 1 + long(scan_section_steps()) + 1 + 1 + 3 + 4 + 1 + 1;
   long done = 0;
   ProgressBar bar(total, "evaluate");
   const Tick tick = [&](const std::string&) { bar.update(++done); };
@@ -154,6 +155,13 @@ int run_evaluate(const EvaluateOptions& o) {
     tick("closed seam and folds");
   }
   report["scan"] = std::move(*scan);
+  // 3c. `palpebra shapes` on the kit's neutral head against its own shapes.
+  {
+    Result<json> shapes = exported_shapes_section(*kit, stage);
+    if (!shapes) return fail("exported shapes: " + shapes.error().message);
+    report["exported_shapes"] = std::move(*shapes);
+    tick("exported shapes");
+  }
 
   PhysiologyData physiology;
   report["physiology"] = physiology_section(*setup, physiology, tick);

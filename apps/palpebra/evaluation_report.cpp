@@ -149,6 +149,24 @@ void penetration_md(std::ostringstream& s, const json& p) {
   s << "\n![penetration heat map](penetration-heatmap.png)\n\nHeat map: " << p["worst_method"].get<std::string>()
     << ", the method with the deepest penetration.\n\n";
 }
+void exported_shapes_md(std::ostringstream& s, const json& r) {
+  if (!r.contains("exported_shapes")) return;
+  const json& e = r["exported_shapes"];
+  s << "## 3c. The exported ARKit shapes (`palpebra shapes`) against the scan\n\n" << e["definition"].get<std::string>()
+    << " File: `" << e["file"].get<std::string>() << "`.\n\n"
+    << "| shape | kit shape | region | exported RMS / max (mm) | exact RMS / max (mm) | exported by part: face / lashes / socket+tear RMS (mm) |\n"
+    << "|---|---|---|---|---|---|\n";
+  for (const json& j : e["shapes"]) {
+    const json& p = j["exported"]["by_part"];
+    s << "| " << j["shape"].get<std::string>() << " | " << j["kit_shape"].get<std::string>() << " | "
+      << j["region_vertices"].get<size_t>() << " | " << num(j["exported"]["rms_mm"], 3) << " / "
+      << num(j["exported"]["max_mm"], 3) << " | " << num(j["exact"]["rms_mm"], 3) << " / " << num(j["exact"]["max_mm"], 3)
+      << " | " << num(p["face"]["rms_mm"], 3) << " / " << num(p["eyelashes"]["rms_mm"], 3) << " / "
+      << num(p["eye_socket_and_tear_meshes"]["rms_mm"], 3) << " |\n";
+  }
+  s << "\nMean RMS over the 14: exported " << num(e["mean_rms_mm"]["exported"], 3) << " mm, exact "
+    << num(e["mean_rms_mm"]["exact"], 3) << " mm.\n\n";
+}
 void seam_md(std::ostringstream& s, const json& r) {
   if (!r.contains("closed_seam")) return;
   s << "## 5b. Closed seam and folds\n\n**Closed seam:** " << r["closed_seam_definition"].get<std::string>()
@@ -184,6 +202,7 @@ std::string report_markdown(const json& r) {
     << "up 15°, down 15°, up 7.5°, down 7.5° (thesis Figs. 4.6–4.9); columns: the methods; camera `"
     << f["camera"].get<std::string>() << "`, built-in head, thesis targets.\n\n";
   scan_md(s, r["scan"]);
+  exported_shapes_md(s, r);
   physiology_md(s, r["physiology"]);
   penetration_md(s, r["penetration"]);
   seam_md(s, r);

@@ -166,13 +166,16 @@ const std::vector<IctPart>& ict_parts() {
   return parts;
 }
 
-json parts_json(const ScanFit& f, const std::vector<uint32_t>& region) {
+json parts_json(const ScanFit& f, const std::vector<uint32_t>& region) { return ict_parts_error(region, f.distances_mm); }
+}  // namespace
+
+json ict_parts_error(const std::vector<uint32_t>& region, const std::vector<double>& distances_mm) {
   json j;
   for (const IctPart& p : ict_parts()) {
     double sum = 0, mx = 0;
     size_t n = 0;
     for (const auto& r : p.ranges) {
-      const VertexError e = error_in_range(region, f.distances_mm, r[0], r[1]);
+      const VertexError e = error_in_range(region, distances_mm, r[0], r[1]);
       sum += e.rms_mm * e.rms_mm * double(e.count);
       mx = std::max(mx, e.max_mm);
       n += e.count;
@@ -181,6 +184,8 @@ json parts_json(const ScanFit& f, const std::vector<uint32_t>& region) {
   }
   return j;
 }
+
+namespace {
 
 json fit_json(const ScanFit& f, ScanShape::Kind kind, const std::vector<uint32_t>& region) {
   json j;

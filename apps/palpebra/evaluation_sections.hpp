@@ -44,6 +44,10 @@ nlohmann::json table_4_2_section(const BuiltinSetup& s);
 // (the shipped scanned head's morph targets, or the kit's OBJs), read from
 // `source` (a path, for the report).
 size_t scan_section_steps();
+// The kit's geometry pieces (vertex index ranges from its README), for the
+// per-part breakdown of an error over a region: {"face": {vertices, rms_mm,
+// max_mm}, "eyelashes": ..., "eye_socket_and_tear_meshes": ...}.
+nlohmann::json ict_parts_error(const std::vector<uint32_t>& region, const std::vector<double>& distances_mm);
 Result<nlohmann::json> scan_section(const io::MeshWithTargets& kit, const std::string& source, const Tick& tick);
 
 // 4. Physiology: the series for its plots.

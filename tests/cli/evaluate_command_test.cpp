@@ -137,6 +137,21 @@ TEST(EvaluateCommand, WritesTheReportWithEveryContractKeyAndMeasuredValues) {
   EXPECT_TRUE(ph["aperture"]["methods"]["palpebra"]["primary_within_sd"].get<bool>());
 
   // Penetration: palpebra 0; the grid is 17 × 17 × 3.
+  // 3c (issue #19 item 7): `palpebra shapes`' 14 exported shapes for the kit's
+  // neutral head against the kit's own, per part, with the file it wrote. The
+  // lift (linear blends kept out of the eye) costs accuracy at weight 1, so the
+  // exported mean RMS is not below the engine's exact shapes'.
+  const json& ex = j["exported_shapes"];
+  ASSERT_EQ(ex["shapes"].size(), 14u);
+  EXPECT_TRUE(fs::exists(out / ex["file"].get<std::string>()));
+  for (const json& sh : ex["shapes"]) {
+    EXPECT_GT(sh["region_vertices"].get<size_t>(), 0u) << sh["shape"];
+    EXPECT_GT(sh["exported"]["rms_mm"].get<double>(), 0.0) << sh["shape"];
+    EXPECT_TRUE(sh["exported"]["by_part"].contains("face")) << sh["shape"];
+  }
+  EXPECT_GE(ex["mean_rms_mm"]["exported"].get<double>(), ex["mean_rms_mm"]["exact"].get<double>());
+  EXPECT_NE(slurp(out / "report.md").find("## 3c. The exported ARKit shapes"), std::string::npos);
+
   const json& pen = j["penetration"];
   EXPECT_EQ(pen["grid"]["poses_per_method"].get<size_t>(), 867u);
   EXPECT_EQ(pen["methods"]["palpebra"]["max_depth_mm"].get<double>(), 0.0);
