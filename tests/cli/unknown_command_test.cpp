@@ -12,7 +12,7 @@ TEST(UnknownCommand, IsNamedWithTheListOfCommands) {
   const CliRun r = run_cli("frobnicate --json");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("unknown command 'frobnicate'"), std::string::npos) << r.err;
-  for (const char* command : {"info", "pose", "rig", "calibrate", "render", "animate", "demo", "evaluate", "bench"})
+  for (const char* command : {"info", "pose", "rig", "calibrate", "render", "animate", "demo", "evaluate", "bench", "shapes"})
     EXPECT_NE(r.err.find(command), std::string::npos) << command << " is not listed in: " << r.err;
   EXPECT_TRUE(r.out.empty()) << r.out;
 }
