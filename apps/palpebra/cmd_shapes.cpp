@@ -89,6 +89,14 @@ int run_shapes(const ShapesOptions& o) {
 
   Result<Head> head = load_head(o.head);
   if (!head) return fail(head.error().message);
+  // A head file's materials and textures, for the .glb (read first: a missing
+  // texture fails before any work).
+  std::vector<io::SourceMaterial> materials;
+  if (glb && !io::is_builtin_head(o.head.head) && !io::is_default_head(o.head.head)) {
+    Result<std::vector<io::SourceMaterial>> m = io::load_mesh_materials(o.head.head);
+    if (!m) return fail(m.error().message);
+    materials = std::move(*m);
+  }
   Result<EyelidEngine> engine = make_engine(*head, *method, o.calibration, o.targets);
   if (!engine) return fail(engine.error().message);
   Result<EyeShapeSet> set = make_eye_shape_set(*engine, *kind, *angles);
@@ -159,11 +167,7 @@ int run_shapes(const ShapesOptions& o) {
     info.method = lid_method_name(*method);
     info.calibration = j["calibration"].get<std::string>();
     info.flip_v = lower_extension(o.head.head) == ".obj";
-    if (!io::is_builtin_head(o.head.head) && !io::is_default_head(o.head.head)) {
-      Result<std::vector<io::SourceMaterial>> materials = io::load_mesh_materials(o.head.head);
-      if (!materials) return fail(materials.error().message);
-      info.materials = std::move(*materials);
-    }
+    info.materials = std::move(materials);
     if (Result<void> w = io::write_shapes_glb(out, *head, *set, info); !w) return fail(w.error().message);
   } else {
     io::ShapesObjSource source;
