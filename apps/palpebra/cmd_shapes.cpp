@@ -63,10 +63,10 @@ nlohmann::ordered_json family_json(const BlendErrorFamily& f) {
 
 int run_shapes(const ShapesOptions& o) {
   if (o.out.empty()) return fail("--out: expected FILE.glb or a FOLDER for OBJ files");
-  const std::optional<ShapeSetKind> kind = parse_shape_set_kind(o.set);
+  const std::optional<ShapeSetKind> kind = shape_set_kind_from_name(o.set);
   if (!kind) return fail("--set '" + o.set + "': unknown shape set; expected eyes or eyes+brows");
-  const std::optional<LidMethod> method = parse_lid_method(o.method);
-  if (!method) return fail("--method '" + o.method + "': unknown method; expected one of " + lid_method_list());
+  const Result<LidMethod> method = method_option(o.method);
+  if (!method) return fail(method.error().message);
   const std::filesystem::path out = o.out;
   const std::string ext = lower_extension(out);
   const bool glb = ext == ".glb";
@@ -173,7 +173,7 @@ int run_shapes(const ShapesOptions& o) {
     io::ShapesObjSource source;
     if (lower_extension(o.head.head) == ".obj") {
       source.obj_file = o.head.head;
-      source.units = o.head.units.empty() ? io::Units::mm : *io::parse_units(o.head.units);
+      source.units = o.head.units.empty() ? io::Units::mm : *io::units_from_name(o.head.units);
     }
     if (Result<void> w = io::write_shapes_obj_folder(out, *head, *set, source); !w) return fail(w.error().message);
   }
@@ -215,7 +215,7 @@ void add_shapes_command(CLI::App& app, Runner& run) {
   sub->add_option("--units", o->head.units, "units of a head file: mm, cm or m (default: mm for OBJ, metres for glTF)")
       ->check(CLI::IsMember({"mm", "cm", "m"}));
   sub->add_option("--rig", o->head.rig, "rig file written by `palpebra rig` (default: rig the head on the fly)");
-  sub->add_option("--method", o->method, "lid method: " + lid_method_list())->capture_default_str();
+  sub->add_option("--method", o->method, method_option_help())->capture_default_str();
   sub->add_option("--calibration", o->calibration, "calibration tables from `palpebra calibrate --out` (default: solve on the fly)");
   sub->add_option("--targets", o->targets, "targets to calibrate on the fly: thesis, physiological or FILE.csv")->capture_default_str();
   sub->add_option("--set", o->set, "which shapes: eyes (the 14 eye shapes) or eyes+brows (also browInnerUp, browDown*, browOuterUp*, cheekSquint*)")

@@ -72,7 +72,7 @@ std::optional<int> parse_viewer_options(int argc, char** argv, App& app, ViewerO
     std::fprintf(stderr, "palpebra-viewer: --size '%s': expected WxH, e.g. 1280x720\n", size.c_str());
     return 2;
   }
-  auto method = parse_lid_method(method_name);
+  auto method = lid_method_from_name(method_name);
   if (!method) {
     std::fprintf(stderr, "palpebra-viewer: --method '%s': expected one of %s\n", method_name.c_str(),
                  lid_method_list().c_str());

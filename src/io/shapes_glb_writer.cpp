@@ -157,8 +157,8 @@ tinygltf::Value info_extras(const EyeShapeSet& set, const ShapesFileInfo& info) 
 
 Result<std::string> encode_shapes_glb(const Head& head, const EyeShapeSet& set, const ShapesFileInfo& info) {
   const Mesh& mesh = head.mesh;
-  if (std::string why = validate_mesh(mesh); !why.empty())
-    return Error{"cannot write the shapes: invalid mesh: " + why + ", expected a valid mesh"};
+  if (Result<void> valid = validate_mesh(mesh); !valid)
+    return Error{"cannot write the shapes: invalid mesh: " + valid.error().message + ", expected a valid mesh"};
   if (mesh.triangles.empty()) return Error{"cannot write the shapes: the mesh has no triangles, expected at least one"};
   const size_t nv = mesh.vertex_count();
   for (const EyeShape& s : set.shapes) {

@@ -8,7 +8,7 @@
 
 namespace palpebra {
 
-std::optional<ShapeSetKind> parse_shape_set_kind(std::string_view s) {
+std::optional<ShapeSetKind> shape_set_kind_from_name(std::string_view s) {
   if (s == "eyes") return ShapeSetKind::eyes;
   if (s == "eyes+brows") return ShapeSetKind::eyes_and_brows;
   return std::nullopt;

@@ -31,7 +31,7 @@ TEST(ObjUvSeam, EveryCornerKeepsItsOwnUv) {
   EXPECT_EQ(m->corner_uvs[5], Vec2(1.f, 1.f));
   EXPECT_EQ(m->uvs[2], Vec2(0.5f, 1.f));
   EXPECT_EQ(corner_uv(*m, 1, 1), Vec2(0.6f, 1.f));
-  EXPECT_EQ(validate_mesh(*m), "");
+  EXPECT_TRUE(validate_mesh(*m));
 }
 
 // Without a seam (each vertex one uv value, even through duplicate vt lines)
@@ -59,7 +59,9 @@ TEST(ObjUvSeam, ValidateChecksTheCornerCount) {
   Result<Mesh> m = parse_obj(kSeamObj, "seam.obj");
   ASSERT_TRUE(m);
   m->corner_uvs.pop_back();
-  EXPECT_NE(validate_mesh(*m).find("corner_uvs"), std::string::npos);
+  Result<void> valid = validate_mesh(*m);
+  ASSERT_FALSE(valid);
+  EXPECT_NE(valid.error().message.find("corner_uvs"), std::string::npos);
 }
 
 // replace_obj_positions: only the `v` coordinates change, in the file's units;

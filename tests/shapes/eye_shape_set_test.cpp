@@ -55,8 +55,8 @@ TEST(EyeShapeSet, NamesAreArkits) {
     ASSERT_NE(s, nullptr) << n;
     EXPECT_FALSE(s->vertices.empty()) << n << " moves nothing";
   }
-  EXPECT_EQ(parse_shape_set_kind("eyes+brows"), ShapeSetKind::eyes_and_brows);
-  EXPECT_FALSE(parse_shape_set_kind("mouth"));
+  EXPECT_EQ(shape_set_kind_from_name("eyes+brows"), ShapeSetKind::eyes_and_brows);
+  EXPECT_FALSE(shape_set_kind_from_name("mouth"));
 }
 
 // Convention: ARKit's Left is the face's own left, palpebra's +X. Every shape

@@ -44,7 +44,7 @@ namespace palpebra {
 
 enum class ShapeSetKind { eyes, eyes_and_brows };
 // "eyes" | "eyes+brows".
-std::optional<ShapeSetKind> parse_shape_set_kind(std::string_view s);
+std::optional<ShapeSetKind> shape_set_kind_from_name(std::string_view s);
 const char* shape_set_kind_name(ShapeSetKind k);
 
 // The angle (degrees, each > 0) at which each look shape is made: the angle a
