@@ -23,6 +23,9 @@ export PALPEBRA_REQUIRE_SLURM=${PALPEBRA_REQUIRE_SLURM:-1}
 # ... and the deploy recipes' shape check and the dataset's Python loader
 # (tests/deploy) when python3-yaml or python3-numpy is missing.
 export PALPEBRA_REQUIRE_PYYAML=${PALPEBRA_REQUIRE_PYYAML:-1}
+# Likewise the Blender test of `palpebra shapes` (ctest label blender) when
+# install-deps.sh could not install Debian's blender.
+export PALPEBRA_REQUIRE_BLENDER=${PALPEBRA_REQUIRE_BLENDER:-1}
 if [ "$preset" = asan ] && [ -z "${PALPEBRA_ASAN_ALL:-}" ]; then
   export PALPEBRA_TEST_SHORT=${PALPEBRA_TEST_SHORT:-1}
   bash scripts/build.sh asan test_geometry test_eyes test_head test_muscles test_lids test_expressions \
