@@ -25,6 +25,7 @@
 #include "bench_timer.hpp"
 #include "demo_script.hpp"
 #include "demo_video.hpp"
+#include "process_cpu.hpp"
 #include "commands.hpp"
 #include "palpebra/auto_rig/auto_rig.hpp"
 #include "palpebra/io/atomic_file.hpp"
@@ -172,18 +173,6 @@ struct BenchRun {
   std::optional<double> viewer_cpu_ms, demo_cpu_ms;  // CPU per frame, all threads (and ffmpeg for the demo)
   std::string demo_head;
 };
-
-// Seconds of CPU (user + system) this process and its waited-for children
-// (ffmpeg) have used: on a shared machine a steadier measure than wall time.
-double cpu_seconds() {
-  double t = 0;
-  for (int who : {RUSAGE_SELF, RUSAGE_CHILDREN}) {
-    rusage u{};
-    getrusage(who, &u);
-    t += double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
-  }
-  return t;
-}
 
 void progress(const std::string& s) { std::fprintf(stderr, "palpebra bench: %s\n", s.c_str()); }
 

@@ -9,6 +9,7 @@
 #include <filesystem>
 
 #include "dataset_frame.hpp"
+#include "process_cpu.hpp"
 #include "dataset_heads.hpp"
 #include "dataset_store.hpp"
 #include "palpebra/behaviour/behaviour_engine.hpp"
@@ -24,11 +25,7 @@ using nlohmann::ordered_json;
 
 namespace {
 
-double process_cpu_s() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
-}
+double process_cpu_s() { return cpu_seconds_of(RUSAGE_SELF); }
 double wall_s() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
 Result<std::array<uint64_t, 2>> parse_shard(const std::string& s) {

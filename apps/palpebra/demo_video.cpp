@@ -7,23 +7,10 @@
 #include <optional>
 
 #include "demo_frame.hpp"
+#include "process_cpu.hpp"
 #include "progress_bar.hpp"
 
 namespace palpebra::cli {
-namespace {
-
-// CPU seconds of this process and its waited-for children (ffmpeg).
-double cpu_seconds() {
-  double t = 0;
-  for (int who : {RUSAGE_SELF, RUSAGE_CHILDREN}) {
-    rusage u{};
-    getrusage(who, &u);
-    t += double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
-  }
-  return t;
-}
-
-}  // namespace
 
 render::VideoOptions demo_video_options(double fps) {
   render::VideoOptions vo;

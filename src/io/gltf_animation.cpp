@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "gltf_buffer.hpp"
+#include "part_material.hpp"
 #include "palpebra/io/atomic_file.hpp"
 
 namespace palpebra::io {
@@ -41,26 +42,7 @@ void bounds(const std::vector<float>& xyz, std::vector<double>& mn, std::vector<
 int material_for(tinygltf::Model& model, const Part& part) {
   tinygltf::Material m;
   m.name = part.name;
-  m.pbrMetallicRoughness.metallicFactor = 0;
-  auto color = [&](double r, double g, double b, double a, double rough) {
-    m.pbrMetallicRoughness.baseColorFactor = {r, g, b, a};
-    m.pbrMetallicRoughness.roughnessFactor = rough;
-  };
-  switch (part.kind) {
-    case PartKind::skin: color(0.80, 0.58, 0.48, 1, 0.55); break;
-    case PartKind::sclera: color(0.93, 0.91, 0.87, 1, 0.3); break;
-    case PartKind::iris: color(0.28, 0.42, 0.55, 1, 0.4); break;
-    case PartKind::pupil: color(0.01, 0.01, 0.01, 1, 0.3); break;
-    case PartKind::cornea:
-      color(1, 1, 1, 0.08, 0.02);
-      m.alphaMode = "BLEND";
-      break;
-    case PartKind::lashes: color(0.05, 0.04, 0.035, 1, 0.6); break;
-    case PartKind::lid_margin: color(0.75, 0.45, 0.42, 1, 0.3); break;
-    case PartKind::teeth: color(0.92, 0.89, 0.80, 1, 0.35); break;
-    case PartKind::canthal:
-    case PartKind::other: color(0.7, 0.6, 0.55, 1, 0.6); break;
-  }
+  detail::set_part_colour(m, part.kind);
   model.materials.push_back(m);
   return int(model.materials.size() - 1);
 }

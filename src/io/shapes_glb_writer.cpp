@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "gltf_buffer.hpp"
+#include "part_material.hpp"
 #include "palpebra/io/atomic_file.hpp"
 #include "palpebra/io/shapes_glb.hpp"
 
@@ -31,30 +32,6 @@ struct SubMesh {
   std::vector<std::vector<uint32_t>> indices;       // per part
   std::vector<std::vector<uint32_t>> copies_of;     // per mesh vertex: its local copies (sorted)
 };
-
-// Base colours by kind, so that a head without textures still reads in a viewer.
-void set_colour(tinygltf::Material& m, PartKind kind) {
-  auto colour = [&](double r, double g, double b, double a, double rough) {
-    m.pbrMetallicRoughness.baseColorFactor = {r, g, b, a};
-    m.pbrMetallicRoughness.roughnessFactor = rough;
-  };
-  m.pbrMetallicRoughness.metallicFactor = 0;
-  switch (kind) {
-    case PartKind::skin: colour(0.80, 0.58, 0.48, 1, 0.55); break;
-    case PartKind::sclera: colour(0.93, 0.91, 0.87, 1, 0.3); break;
-    case PartKind::iris: colour(0.28, 0.42, 0.55, 1, 0.4); break;
-    case PartKind::pupil: colour(0.01, 0.01, 0.01, 1, 0.3); break;
-    case PartKind::cornea:
-      colour(1, 1, 1, 0.08, 0.02);
-      m.alphaMode = "BLEND";
-      break;
-    case PartKind::lashes: colour(0.05, 0.04, 0.035, 1, 0.6); break;
-    case PartKind::lid_margin: colour(0.75, 0.45, 0.42, 1, 0.3); break;
-    case PartKind::teeth: colour(0.92, 0.89, 0.80, 1, 0.35); break;
-    case PartKind::canthal:
-    case PartKind::other: colour(0.7, 0.6, 0.55, 1, 0.6); break;
-  }
-}
 
 std::vector<double> zeros3() { return {0.0, 0.0, 0.0}; }
 
@@ -208,7 +185,7 @@ Result<std::string> encode_shapes_glb(const Head& head, const EyeShapeSet& set, 
     const Part part = p < mesh.parts.size() ? mesh.parts[p] : Part{"default", PartKind::other};
     tinygltf::Material m;
     m.name = part.name;
-    set_colour(m, part.kind);
+    detail::set_part_colour(m, part.kind);
     tinygltf::Value::Object extras;
     extras["palpebra_part_kind"] = tinygltf::Value(std::string(part_kind_name(part.kind)));
     m.extras = tinygltf::Value(std::move(extras));

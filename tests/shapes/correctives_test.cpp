@@ -3,23 +3,17 @@
 // by their drivers' weights, and exact at the case each is made for.
 #include <gtest/gtest.h>
 
-#include "palpebra/builtin_head/builtin_head.hpp"
 #include "palpebra/shapes/clearance_lift.hpp"
 #include "palpebra/shapes/correctives.hpp"
 #include "palpebra/shapes/linear_blend_error.hpp"
 
+#include "shapes_test_support.hpp"
+
 namespace palpebra {
 namespace {
 
-const Head& head() {
-  static const Head h = make_builtin_head();
-  return h;
-}
-
-const EyelidEngine& engine() {
-  static const EyelidEngine e = *EyelidEngine::create(head(), LidMethod::palpebra);
-  return e;
-}
+using shapes_test::engine;
+using shapes_test::head;
 
 struct Sets {
   EyeShapeSet base, with;

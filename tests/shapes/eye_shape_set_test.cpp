@@ -7,27 +7,17 @@
 #include <algorithm>
 #include <set>
 
-#include "palpebra/builtin_head/builtin_head.hpp"
 #include "palpebra/lids/lid_measurements.hpp"
 #include "palpebra/shapes/eye_shape_set.hpp"
+
+#include "shapes_test_support.hpp"
 
 namespace palpebra {
 namespace {
 
-const Head& head() {
-  static const Head h = make_builtin_head();
-  return h;
-}
-
-const EyelidEngine& engine() {
-  static const EyelidEngine e = *EyelidEngine::create(head(), LidMethod::palpebra);
-  return e;
-}
-
-const EyeShapeSet& eyes_set() {
-  static const EyeShapeSet s = *make_eye_shape_set(engine(), ShapeSetKind::eyes, LookAngles{});
-  return s;
-}
+using shapes_test::engine;
+using shapes_test::eyes_set;
+using shapes_test::head;
 
 Mesh shaped(const EyeShape& s) {
   Mesh m = head().mesh;

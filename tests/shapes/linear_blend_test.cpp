@@ -6,29 +6,19 @@
 
 #include <algorithm>
 
-#include "palpebra/builtin_head/builtin_head.hpp"
 #include "palpebra/lids/lid_measurements.hpp"
 #include "palpebra/shapes/blend_clearance.hpp"
 #include "palpebra/shapes/clearance_lift.hpp"
 #include "palpebra/shapes/linear_blend_error.hpp"
 
+#include "shapes_test_support.hpp"
+
 namespace palpebra {
 namespace {
 
-const Head& head() {
-  static const Head h = make_builtin_head();
-  return h;
-}
-
-const EyelidEngine& engine() {
-  static const EyelidEngine e = *EyelidEngine::create(head(), LidMethod::palpebra);
-  return e;
-}
-
-const EyeShapeSet& eyes_set() {
-  static const EyeShapeSet s = *make_eye_shape_set(engine(), ShapeSetKind::eyes, LookAngles{});
-  return s;
-}
+using shapes_test::engine;
+using shapes_test::eyes_set;
+using shapes_test::head;
 
 // At the shapes' own angles the blend is the engine (weight 1 of one shape,
 // the definition); at rest both are the rest mesh.
